@@ -21,7 +21,7 @@ from roll.regime_table import (
     TABLE_COLUMNS,
     THESIS_CLAIMS,
     Claim,
-    _matches,
+    regime_matches as _matches,
     check_claims,
     claims_table,
     table_csv,
@@ -222,7 +222,9 @@ def test_schema_classifier_defaults_match_the_library():
     root = Path(__file__).resolve().parents[1]
     schema = yaml.safe_load((root / "workflow/schemas/config.schema.yaml").read_text())
     block = schema["properties"]["bifurcation"]["properties"]
-    props = block["classifier"]["properties"]
+    assert block["classifier"] == {"$ref": "#/$defs/classifier_settings"}
+    assert schema["properties"]["panel_search"]["properties"]["classifier"] == block["classifier"]
+    props = schema["$defs"]["classifier_settings"]["properties"]
     lib = ClassifySettings().as_dict()
     assert set(props) == set(lib)
     for key, value in lib.items():

@@ -104,6 +104,7 @@ from roll.integrate import (
 )
 from roll.models import MODEL2, RK, to_physical
 from roll.params import P_NU, P_QI, Numerics, ParameterError, RollParams, _check, check_periods
+from roll.regimes import PERIODIC_REGIMES, REGIME_IDS, REGIMES
 
 __all__ = [
     "REGIMES",
@@ -130,14 +131,6 @@ __all__ = [
     "continuous_state",
 ]
 
-#: Regime codes (``flag_values``) and names (``flag_meanings``), in the thesis's
-#: legend vocabulary: period-one (no impact), period-one with impact, period-two,
-#: multi-periodic (k >= 3), modulated, chaotic, rollover.
-REGIMES = ("rollover", "period_one", "period_one_impact", "period_two", "multi_periodic",
-           "modulated", "chaotic", "unresolved")
-REGIME_IDS = {name: i for i, name in enumerate(REGIMES)}
-#: The period-k regimes.
-PERIODIC_REGIMES = ("period_one", "period_one_impact", "period_two", "multi_periodic")
 (ROLLOVER, PERIOD1, PERIOD1_IMPACT, PERIOD2, MULTI_PERIODIC, MODULATED, CHAOTIC,
  UNRESOLVED) = range(len(REGIMES))
 #: What a trajectory went through before its final regime.

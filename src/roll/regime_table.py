@@ -38,12 +38,11 @@ from roll.classify import (
 from roll.io import flag_attrs
 from roll.mappers.bifurcation import grazing_sample
 from roll.params import Numerics, ParameterError, RollParams
+from roll.regimes import CLAIM_REGIMES, regime_matches
 
 __all__ = ["Claim", "THESIS_CLAIMS", "CLAIM_REGIMES", "check_claims", "claims_table",
-           "table_csv", "write_table", "TABLE_COLUMNS"]
+           "table_csv", "write_table", "TABLE_COLUMNS", "regime_matches"]
 
-#: Regimes a claim may name: the classifier's, plus "periodic" (any period-k).
-CLAIM_REGIMES = REGIMES + ("periodic",)
 
 
 @dataclass(frozen=True)
@@ -283,24 +282,6 @@ def check_claims(physics: RollParams, claims=THESIS_CLAIMS, n_ic: int = 32, seed
     return ds
 
 
-def _matches(claim: dict, regime: int, period: int, ipc: int) -> bool:
-    if regime < 0:
-        return False
-    name = REGIMES[regime]
-    want = claim["regime"]
-    if want == "periodic":
-        ok = name in PERIODIC_REGIMES
-    elif want == "multi_periodic" and claim["period"] in (1, 2):
-        ok = False
-    else:
-        ok = name == want
-    if ok and claim["period"] > 0:
-        ok = period == claim["period"]
-    if ok and claim["impacts_per_cycle"] >= 0:
-        ok = ipc == claim["impacts_per_cycle"]
-    return ok
-
-
 def _describe(regime: int, period: int, ipc: int, lyap: float) -> str:
     name = REGIMES[regime]
     if name in PERIODIC_REGIMES:
@@ -351,14 +332,14 @@ def claims_table(ds: xr.Dataset) -> list[dict]:
             at_ic = _describe(reg[i, 0], per[i, 0], ipc[i, 0], lyap[i, 0])
             transient = _transient(int(reg[i, 0]), int(tk[i, 0]), float(tl[i, 0]), int(sp[i, 0]),
                                    int(pt[i, 0]))
-            occ_ic = "yes" if _matches(c, reg[i, 0], per[i, 0], ipc[i, 0]) else "no"
+            occ_ic = "yes" if regime_matches(c, reg[i, 0], per[i, 0], ipc[i, 0]) else "no"
         counts: dict[str, int] = {}
         hit = False
         for j in range(1, reg.shape[1]):
             d = _describe(reg[i, j], per[i, j], ipc[i, j], lyap[i, j])
             d = d.split("(lambda")[0]  # counts by regime, exponents vary per trajectory
             counts[d] = counts.get(d, 0) + 1
-            hit |= _matches(c, reg[i, j], per[i, j], ipc[i, j])
+            hit |= regime_matches(c, reg[i, j], per[i, j], ipc[i, j])
         sample = "; ".join(f"{k}: {v}" for k, v in sorted(counts.items(), key=lambda kv: -kv[1]))
         rows.append({
             "section": c["section"], "thesis_figure": c["figure"], "model": c["model"],
