@@ -43,5 +43,6 @@ rule all:
         experiment_targets(),
         eqdamp_targets(),
         bifurcation_targets(),
+        search_targets(),
         rules.claims.output,
     default_target: True

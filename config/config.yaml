@@ -76,10 +76,11 @@ figures:
       - {H: grazing, label: grazing impact}     # H_g = Pi(0) = 0.0730283, dashed
       - {H: 0.03, label: periodic oscillation}
 
-  # --- Sec. 3.4.1.1, nu = 0.88: Figs. 3.5-3.8 show the same six runs --------
-  # The thesis gives no initial conditions for these records: (z0, z0') = (0.2, 0)
-  # is a placeholder until the documented search of the regime-classification
-  # issue picks them (the captions say so).
+  # --- Sec. 3.4.1, elastic response records: Figs. 3.5-3.8, 3.11-3.14, 3.17-3.20 ---
+  # The thesis gives no initial conditions for these records, only the regime of
+  # each panel: `search` names it and the panel_search block below finds the first
+  # grazing-orbit sample point showing it (roll.panel_search); the figure and its
+  # caption say where none does.  Each group of four figures shares its runs.
   fig3_05: &nu088
     kind: time_history
     thesis: "3.5"
@@ -91,15 +92,148 @@ figures:
     window: [370, 400]        # section shown, in forcing periods
     ncols: 2
     panels:
-      - {a: 0.02,  z0: 0.2, dz0: 0.0}
-      - {a: 0.046, z0: 0.2, dz0: 0.0}
-      - {a: 0.084, z0: 0.2, dz0: 0.0}
-      - {a: 0.094, z0: 0.2, dz0: 0.0}
-      - {a: 0.106, z0: 0.2, dz0: 0.0}
-      - {a: 0.11,  z0: 0.2, dz0: 0.0}
+      - {a: 0.02,  search: {regime: period_one}}
+      - {a: 0.046, search: {regime: modulated}}
+      - {a: 0.084, search: {regime: chaotic}}
+      - {a: 0.094, search: {regime: multi_periodic, period: 4, impacts_per_cycle: 2}}
+      - {a: 0.106, search: {regime: multi_periodic, period: 3, impacts_per_cycle: 1}}
+      - {a: 0.11,  search: {regime: multi_periodic, period: 7}}
   fig3_06: {<<: *nu088, kind: fft, thesis: "3.6"}
   fig3_07: {<<: *nu088, kind: phase, thesis: "3.7"}
   fig3_08: {<<: *nu088, kind: poincare, thesis: "3.8"}
+  fig3_11: &nu094
+    <<: *nu088
+    thesis: "3.11"
+    nu: 0.94
+    panels:
+      - {a: 0.008, search: {regime: period_one}}
+      - {a: 0.04,  search: {regime: period_two}}
+      - {a: 0.06,  search: {regime: period_one_impact, period: 1, impacts_per_cycle: 1}}
+      - {a: 0.07,  search: {regime: modulated}}
+      - {a: 0.096, search: {regime: multi_periodic}}
+      - {a: 0.12,  search: {regime: multi_periodic, period: 3}}
+  fig3_12: {<<: *nu094, kind: fft, thesis: "3.12"}
+  fig3_13: {<<: *nu094, kind: phase, thesis: "3.13"}
+  fig3_14: {<<: *nu094, kind: poincare, thesis: "3.14"}
+  fig3_17: &nu12
+    <<: *nu088
+    thesis: "3.17"
+    nu: 1.2
+    panels:
+      - {a: 0.036, search: {regime: period_one}}
+      - {a: 0.088, search: {regime: period_one_impact, period: 1, impacts_per_cycle: 1}}
+  fig3_18: {<<: *nu12, kind: fft, thesis: "3.18"}
+  fig3_19: {<<: *nu12, kind: phase, thesis: "3.19"}
+  fig3_20: {<<: *nu12, kind: poincare, thesis: "3.20"}
+
+  # --- Sec. 4.2.2, elastic vs Model 1 (e = 0.8), nu = 0.88, the thesis's initial
+  # conditions: each figure a row of time history, FFT, phase portrait, Poincare map
+  # per model (Figs. 4.2-4.8), and Fig. 4.9 with both initial velocities printed.
+  fig4_02: &el_m1
+    kind: combined
+    thesis: "4.2"
+    model: elastic
+    nu: 0.88
+    e: 1.0
+    periods: 400
+    transient: 300
+    window: [370, 400]
+    panels:
+      - {a: 0.06, z0: 0.01, dz0: 0.01, label: "Elastic impact, e = 1"}
+      - {a: 0.06, z0: 0.01, dz0: 0.01, model: model1, e: 0.8, label: "Inelastic impact (Model 1), e = 0.8"}
+  fig4_03:
+    <<: *el_m1
+    thesis: "4.3"
+    panels:
+      - {a: 0.06, z0: 0.11, dz0: -0.19, label: "Elastic impact, e = 1"}
+      - {a: 0.06, z0: 0.11, dz0: -0.19, model: model1, e: 0.8, label: "Inelastic impact (Model 1), e = 0.8"}
+  fig4_04:
+    <<: *el_m1
+    thesis: "4.4"
+    panels:
+      - {a: 0.084, z0: 0.15, dz0: 0.31, label: "Elastic impact, e = 1"}
+      - {a: 0.084, z0: 0.15, dz0: 0.31, model: model1, e: 0.8, label: "Inelastic impact (Model 1), e = 0.8"}
+  fig4_05:
+    <<: *el_m1
+    thesis: "4.5"
+    panels:
+      - {a: 0.084, z0: 0.01, dz0: 0.03, label: "Elastic impact, e = 1"}
+      - {a: 0.084, z0: 0.01, dz0: 0.03, model: model1, e: 0.8, label: "Inelastic impact (Model 1), e = 0.8"}
+  fig4_06:
+    <<: *el_m1
+    thesis: "4.6"
+    panels:
+      - {a: 0.104, z0: 0.01, dz0: 0.01, label: "Elastic impact, e = 1"}
+      - {a: 0.104, z0: 0.01, dz0: 0.01, model: model1, e: 0.8, label: "Inelastic impact (Model 1), e = 0.8"}
+  fig4_07:
+    <<: *el_m1
+    thesis: "4.7"
+    panels:
+      - {a: 0.104, z0: 0.15, dz0: -0.11, label: "Elastic impact, e = 1"}
+      - {a: 0.104, z0: 0.15, dz0: -0.11, model: model1, e: 0.8, label: "Inelastic impact (Model 1), e = 0.8"}
+  fig4_08:
+    <<: *el_m1
+    thesis: "4.8"
+    panels:
+      - {a: 0.104, z0: 0.15, dz0: 0.09, label: "Elastic impact, e = 1"}
+      - {a: 0.104, z0: 0.15, dz0: 0.09, model: model1, e: 0.8, label: "Inelastic impact (Model 1), e = 0.8"}
+  fig4_09:
+    kind: time_history
+    thesis: "4.9"
+    model: elastic
+    nu: 0.88
+    e: 1.0
+    periods: 60
+    transient: 0
+    ncols: 2
+    panels:                   # caption: z0' = -0.23, text: -0.33 - both drawn (errata)
+      - {a: 0.104, z0: 0.65, dz0: -0.23, label: "Elastic impact, e = 1"}
+      - {a: 0.104, z0: 0.65, dz0: -0.23, model: model1, e: 0.8, label: "Model 1, e = 0.8"}
+      - {a: 0.104, z0: 0.65, dz0: -0.33, label: "Elastic impact, e = 1"}
+      - {a: 0.104, z0: 0.65, dz0: -0.33, model: model1, e: 0.8, label: "Model 1, e = 0.8"}
+
+  # --- Sec. 4.3.2, Model 1 vs Model 2, e = 0.8, nu = 0.88: Figs. 4.17-4.20 --------
+  fig4_17: &m1_m2
+    <<: *el_m1
+    thesis: "4.17"
+    model: model1
+    e: 0.8
+    panels:
+      - {a: 0.084, z0: 0.01, dz0: 0.01, label: "Model 1"}
+      - {a: 0.084, z0: 0.01, dz0: 0.01, model: model2, label: "Model 2"}
+  fig4_18:
+    <<: *m1_m2
+    thesis: "4.18"
+    panels:
+      - {a: 0.12, z0: 0.01, dz0: 0.01, label: "Model 1"}
+      - {a: 0.12, z0: 0.01, dz0: 0.01, model: model2, label: "Model 2"}
+  fig4_19:
+    <<: *m1_m2
+    thesis: "4.19"
+    panels:
+      - {a: 0.12, z0: 0.01, dz0: 0.03, label: "Model 1"}
+      - {a: 0.12, z0: 0.01, dz0: 0.03, model: model2, label: "Model 2"}
+  fig4_20:
+    <<: *m1_m2
+    thesis: "4.20"
+    panels:
+      - {a: 0.12, z0: 0.19, dz0: 0.13, label: "Model 1"}
+      - {a: 0.12, z0: 0.19, dz0: 0.13, model: model2, label: "Model 2"}
+
+  # --- Sec. 4.4.2, Model 2, Model 1 and the direct R.K. solution overlaid, nu = 0.88,
+  # a = 0.12, (z0, z0') = (0.2, 0): Figs. 4.32-4.34 (e = 1, 0.9, 0.8) -------------
+  fig4_32: &overlay
+    kind: overlay
+    thesis: "4.32"
+    model: model2
+    nu: 0.88
+    e: 1.0
+    periods: 30
+    transient: 0
+    series: [{model: model2, label: Model 2}, {model: model1, label: Model 1}, {model: rk, label: R.K.}]
+    panels: [{a: 0.12, z0: 0.2, dz0: 0.0}]
+  fig4_33: {<<: *overlay, thesis: "4.33", e: 0.9}
+  fig4_34: {<<: *overlay, thesis: "4.34", e: 0.8}
 
   # --- Sec. 3.3 / 3.4: grid, basins and S_f of the elastic model -----------
   fig3_04: {kind: grid, thesis: "3.4", n: 51}
@@ -353,3 +487,12 @@ bifurcation:
     fig4_23: {thesis: "4.23", model: model2, e: 0.8, nu: 0.88, sweep: a, start: 0.0, stop: 0.25, step: 0.005}
     fig4_26: {thesis: "4.26", model: model2, e: 0.8, nu: 0.94, sweep: a, start: 0.0, stop: 0.29, step: 0.005}
     fig4_29: {thesis: "4.29", model: model2, e: 0.8, nu: 1.2, sweep: a, start: 0.0, stop: 0.22, step: 0.005}
+
+# --- Initial conditions of the response panels that name a regime (Sec. 3.4.1) ---
+# (roll.panel_search, rules panel_search / simulate_searched): the first of n_ic
+# seeded grazing-orbit sample points whose classified regime is the panel's target.
+panel_search:
+  n_ic: 48
+  seed: 0
+  threads: 1
+  classifier: {settle_max: 2000, lyap_periods: 400, zero_one_c: 32}

@@ -21,6 +21,29 @@ figures:
   fig3_06: *nu088
   fig3_07: *nu088
   fig3_08: *nu088
+  fig3_11: *nu088
+  fig3_12: *nu088
+  fig3_13: *nu088
+  fig3_14: *nu088
+  fig3_17: *nu088
+  fig3_18: *nu088
+  fig3_19: *nu088
+  fig3_20: *nu088
+  fig4_02: &resp4 {periods: 2000, transient: 1500, window: [1960, 2000]}
+  fig4_03: *resp4
+  fig4_04: *resp4
+  fig4_05: *resp4
+  fig4_06: *resp4
+  fig4_07: *resp4
+  fig4_08: *resp4
+  fig4_17: *resp4
+  fig4_18: *resp4
+  fig4_19: *resp4
+  fig4_20: *resp4
+  fig4_09: {}
+  fig4_32: {}
+  fig4_33: {}
+  fig4_34: {}
   fig3_04: {n: 101}
   fig3_09: {}
   fig3_15: {}
@@ -72,3 +95,8 @@ bifurcation:
     fig4_23: {step: 0.002}
     fig4_26: {step: 0.002}
     fig4_29: {step: 0.002}
+
+# Initial-condition searches of the response panels that name a regime.
+panel_search:
+  n_ic: 128
+  classifier: {settle_max: 3000, lyap_periods: 1000, zero_one_c: 64}

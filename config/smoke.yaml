@@ -23,6 +23,29 @@ figures:
   fig3_06: *nu088
   fig3_07: *nu088
   fig3_08: *nu088
+  fig3_11: *nu088
+  fig3_12: *nu088
+  fig3_13: *nu088
+  fig3_14: *nu088
+  fig3_17: *nu088
+  fig3_18: *nu088
+  fig3_19: *nu088
+  fig3_20: *nu088
+  fig4_02: &resp4 {periods: 40, transient: 20, window: [30, 40]}
+  fig4_03: *resp4
+  fig4_04: *resp4
+  fig4_05: *resp4
+  fig4_06: *resp4
+  fig4_07: *resp4
+  fig4_08: *resp4
+  fig4_17: *resp4
+  fig4_18: *resp4
+  fig4_19: *resp4
+  fig4_20: *resp4
+  fig4_09: {periods: 20}
+  fig4_32: {periods: 10}
+  fig4_33: {periods: 10}
+  fig4_34: {periods: 10}
   fig3_04: {n: 11}
   fig3_09: {}
   fig3_15: {}
@@ -75,3 +98,8 @@ bifurcation:
     fig4_23: *bif_smoke
     fig4_26: *bif_smoke
     fig4_29: *bif_smoke
+
+# Initial-condition searches of the response panels that name a regime.
+panel_search:
+  n_ic: 4
+  classifier: {settle_max: 600, lyap_periods: 200, zero_one_c: 8}

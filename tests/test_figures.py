@@ -34,6 +34,9 @@ def test_figures_module_imports_only_params():
     tree = ast.parse(Path(F.__file__).read_text())
     names = {n.module for n in ast.walk(tree) if isinstance(n, ast.ImportFrom)}
     names |= {a.name for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names}
+    assert {n for n in names if n and n.startswith("roll")} == {"roll.params", "roll.regimes"}
+    regimes = ast.parse(Path(F.__file__).with_name("regimes.py").read_text())
+    names = {n.module for n in ast.walk(regimes) if isinstance(n, ast.ImportFrom)}
     assert {n for n in names if n and n.startswith("roll")} == {"roll.params"}
 
 

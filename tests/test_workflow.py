@@ -63,14 +63,29 @@ def test_dry_run(repo, configfile):
     assert res.returncode == 0, output(res)
     stats = job_stats(output(res))
     figures = config_figures("config.yaml").values()
-    response = [f for f in figures if f["kind"] in ("time_history", "fft", "phase", "poincare")]
+    kinds = ("time_history", "fft", "phase", "poincare", "combined", "overlay")
+    response = [f for f in figures if f["kind"] in kinds]
     assert stats["response_figure"] == len(response)
     assert stats["unperturbed_potential"] == sum(f["kind"] == "potential" for f in figures)
     assert stats["unperturbed_orbits"] == sum(f["kind"] == "orbits" for f in figures)
-    # One simulation per distinct panel: Figs. 3.5-3.8 share their six runs.
-    panels = {(f.get("model"), f["nu"], f.get("e"), p["a"], p.get("z0"), p.get("dz0"),
-               p.get("model"), p.get("e")) for f in response for p in f["panels"]}
-    assert stats["simulate"] == len(panels) < sum(len(f["panels"]) for f in response)
+    # One simulation per distinct panel (and series): Figs. 3.5-3.8 share their runs.
+    runs, searched, searches, n_panels = set(), set(), set(), 0
+    for f in response:
+        for p in f["panels"]:
+            for s in f.get("series") or [{}]:
+                n_panels += 1
+                model = s.get("model") or p.get("model") or f.get("model")
+                e = p.get("e") if p.get("e") is not None else f.get("e")
+                key = (model, f["nu"], e, p["a"])
+                if p.get("search"):
+                    target = tuple(sorted(p["search"].items()))
+                    searches.add(key + (target,))
+                    searched.add(key + (target, f.get("periods")))
+                else:
+                    runs.add(key + (p["z0"], p["dz0"], f.get("periods")))
+    assert stats["simulate"] == len(runs)
+    assert stats["panel_search"] == len(searches) == stats["simulate_searched"] == len(searched)
+    assert len(runs) + len(searched) < n_panels
 
 
 def test_smoke_and_paper_cover_every_figure():

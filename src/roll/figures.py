@@ -33,6 +33,7 @@ from collections.abc import Callable, Mapping, Sequence
 import numpy as np
 
 from roll.params import Numerics, ParameterError, RollParams, check_periods
+from roll.regimes import check_target
 
 __all__ = [
     "RESPONSE_KINDS",
@@ -48,6 +49,13 @@ __all__ = [
     "steady_state",
     "plot_window",
     "panel_titles",
+    "plot_arguments",
+    "max_deviation",
+    "data_note",
+    "search_note",
+    "search_name",
+    "search_params",
+    "is_search_case",
     "plain_caption",
     "run_note",
     "thesis_chapter",
@@ -62,6 +70,8 @@ PLOT_FUNCTIONS = {
     "fft": "fft_panels",
     "phase": "phase_panels",
     "poincare": "poincare_panels",
+    "combined": "combined_panels",
+    "overlay": "overlay_panels",
 }
 RESPONSE_KINDS = tuple(PLOT_FUNCTIONS)
 #: Figure kinds computed directly from :mod:`roll.physics` (thesis Sec. 3.3).
@@ -88,19 +98,46 @@ def format_number(x) -> str:
     return np.format_float_positional(x, trim="-")
 
 
+def _search_tag(case: Mapping) -> str:
+    t = case["search"]
+    return (f"S{t['regime']}-k{int(t['period'])}-i{int(t['impacts_per_cycle'])}"
+            f"-n{int(case['search_n_ic'])}-s{int(case['search_seed'])}")
+
+
+def is_search_case(case: Mapping) -> bool:
+    """Is ``case`` a panel whose initial condition comes from a regime search?"""
+    return case.get("search") is not None
+
+
 def case_name(case: Mapping) -> str:
     """Readable, deterministic file stem of a simulation case.
 
     ``{model}_nu{nu}_a{a}_e{e}_z{z0}_dz{dz0}_P{periods}_N{steps}_M{events}``, e.g.
-    ``elastic_nu0.88_a0.094_e1_z0.2_dz0_P400_N128_M256``.  The physics block
-    (damping, stiffness, barrier, ...) is global to a workflow config and is not
-    part of the name; it is recorded in the file's ``inputs_json`` attribute and a
-    change of it reruns the simulation through Snakemake's params trigger.
+    ``elastic_nu0.88_a0.094_e1_z0.2_dz0_P400_N128_M256``; a searched panel has
+    ``S{regime}-k{period}-i{impacts}-n{n_ic}-s{seed}`` in place of the initial
+    condition.  The physics block (damping, stiffness, barrier, ...) and the
+    classifier settings are global to a workflow config and are not part of the
+    name; they are recorded in the file's ``inputs_json`` attribute and a change of
+    them reruns the simulation through Snakemake's params trigger.
     """
     f = format_number
+    ic = _search_tag(case) if is_search_case(case) else f"z{f(case['z0'])}_dz{f(case['dz0'])}"
     return (f"{case['model']}_nu{f(case['nu'])}_a{f(case['a'])}_e{f(case['e'])}"
-            f"_z{f(case['z0'])}_dz{f(case['dz0'])}_P{int(case['periods'])}"
+            f"_{ic}_P{int(case['periods'])}"
             f"_N{int(case['steps_per_period'])}_M{int(case['max_events_per_step'])}")
+
+
+def search_name(case: Mapping) -> str:
+    """File stem of the regime search a searched case needs (no record length)."""
+    f = format_number
+    return (f"{case['model']}_nu{f(case['nu'])}_a{f(case['a'])}_e{f(case['e'])}"
+            f"_{_search_tag(case)}"
+            f"_N{int(case['steps_per_period'])}_M{int(case['max_events_per_step'])}")
+
+
+def search_params(case: Mapping) -> dict:
+    """The search's part of a searched case: everything but ``periods``."""
+    return {k: v for k, v in case.items() if k != "periods"}
 
 
 def _override(panel: Mapping, key: str, entry: Mapping):
@@ -109,20 +146,36 @@ def _override(panel: Mapping, key: str, entry: Mapping):
     return entry[key] if value is None else value
 
 
-def figure_cases(entry: Mapping, physics: Mapping, numerics: Mapping) -> list[dict]:
-    """The simulation cases of a response figure entry, one per panel, in order."""
+def figure_cases(entry: Mapping, physics: Mapping, numerics: Mapping,
+                 search: Mapping | None = None) -> list[dict]:
+    """The simulation cases of a response figure entry, in panel order.
+
+    One case per panel; for ``overlay`` figures one per (panel, series), series
+    innermost.  A panel with ``search`` (a target regime) gets its initial
+    condition from the regime search configured by ``search`` (the config's
+    ``panel_search`` block: ``n_ic``, ``seed``, ``classifier``)."""
+    series = entry.get("series") if entry["kind"] == "overlay" else None
     cases = []
     for panel in entry["panels"]:
-        case = {
-            "model": _override(panel, "model", entry),
-            "nu": entry["nu"],
-            "a": panel["a"],
-            "e": _override(panel, "e", entry),
-        }
-        case.update({k: physics[k] for k in _PHYSICS_KEYS})
-        case.update(z0=panel["z0"], dz0=panel["dz0"], periods=entry["periods"])
-        case.update({k: numerics[k] for k in _NUMERICS_KEYS})
-        cases.append(case)
+        for s in (series or [{}]):
+            case = {
+                "model": s.get("model") or _override(panel, "model", entry),
+                "nu": entry["nu"],
+                "a": panel["a"],
+                "e": s.get("e") if s.get("e") is not None else _override(panel, "e", entry),
+            }
+            case.update({k: physics[k] for k in _PHYSICS_KEYS})
+            if panel.get("search") is not None:
+                if search is None:
+                    raise ParameterError("a panel with search needs the panel_search block")
+                case.update(search=dict(panel["search"]), search_n_ic=int(search["n_ic"]),
+                            search_seed=int(search["seed"]),
+                            classifier=dict(search.get("classifier") or {}))
+            else:
+                case.update(z0=panel["z0"], dz0=panel["dz0"])
+            case.update(periods=entry["periods"])
+            case.update({k: numerics[k] for k in _NUMERICS_KEYS})
+            cases.append(case)
     return cases
 
 
@@ -149,7 +202,8 @@ def initial_condition(params: RollParams, z0: float, dz0: float) -> tuple[float,
 
 def case_arguments(case: Mapping) -> tuple[RollParams, float, float, int, Numerics]:
     """Positional arguments of :func:`roll.simulate.simulate` for ``case``:
-    ``(params, q0, dq0, periods, numerics)``; every value is range-checked."""
+    ``(params, q0, dq0, periods, numerics)``; every value is range-checked.
+    (For a searched case, use :func:`search_arguments`.)"""
     params = RollParams(**{k: case[k] for k in RollParams.field_names()})
     q0, dq0 = initial_condition(params, case["z0"], case["dz0"])
     periods = check_periods("periods", case["periods"], 1)
@@ -171,7 +225,8 @@ def check_globals(physics: Mapping, numerics: Mapping) -> None:
         raise ParameterError(f"numerics: {err}") from None
 
 
-def check_figure(fig_id: str, entry: Mapping, physics: Mapping, numerics: Mapping) -> None:
+def check_figure(fig_id: str, entry: Mapping, physics: Mapping, numerics: Mapping,
+                 search: Mapping | None = None) -> None:
     """Cross-field checks of one figure entry that a JSON schema cannot express.
 
     For a response figure, checks ``transient < periods`` and
@@ -191,9 +246,33 @@ def check_figure(fig_id: str, entry: Mapping, physics: Mapping, numerics: Mappin
     if window is not None and not (0 <= window[0] < window[1] <= periods):
         raise ParameterError(
             f"{where}.window = {list(window)!r} must satisfy 0 <= start < end <= periods = {periods}")
-    for i, case in enumerate(figure_cases(entry, physics, numerics)):
+    if entry["kind"] == "overlay" and not entry.get("series"):
+        raise ParameterError(f"{where}.series: an overlay figure needs at least one series")
+    per_panel = len(entry.get("series") or []) if entry["kind"] == "overlay" else 1
+    for i, panel in enumerate(entry["panels"]):
+        has_ic = panel.get("z0") is not None and panel.get("dz0") is not None
+        if panel.get("search") is not None:
+            if panel.get("z0") is not None or panel.get("dz0") is not None:
+                raise ParameterError(f"{where}.panels[{i}]: give either search or z0 and dz0, "
+                                     "not both")
+            if search is None:
+                raise ParameterError(f"{where}.panels[{i}].search needs the panel_search "
+                                     "block of the config")
+            try:
+                check_target(panel["search"])
+            except ParameterError as err:
+                raise ParameterError(f"{where}.panels[{i}].{err}") from None
+        elif not has_ic:
+            raise ParameterError(f"{where}.panels[{i}]: needs z0 and dz0 (the initial "
+                                 "condition) or search (a target regime)")
+    for j, case in enumerate(figure_cases(entry, physics, numerics, search)):
+        i = j // per_panel
         try:
-            case_arguments(case)
+            if is_search_case(case):
+                RollParams(**{k: case[k] for k in RollParams.field_names()})
+                check_periods("periods", case["periods"], 1)
+            else:
+                case_arguments(case)
         except ParameterError as err:
             raise ParameterError(f"{where}.panels[{i}]: {err}") from None
 
@@ -214,6 +293,11 @@ def steady_state(ds, transient: int):
     done = int(ds.attrs.get("transient", 0))
     if transient < done:
         raise ValueError(f"dataset starts at period {done}, cannot start it at {transient}")
+    if "capsize_time" in ds and np.isfinite(float(ds["capsize_time"].values)):
+        t_cap = float(ds["capsize_time"].values)
+        if t_cap < transient * 2.0 * math.pi / float(ds.attrs["nu"]):
+            # capsized during the transient: the whole (finite) record is what there is
+            return ds.assign_attrs(transient=done, capsized_before_transient=1)
     out = ds.sel(period=slice(transient, None))
     if "time" in ds.dims:
         out = out.isel(time=slice((transient - done) * int(ds.attrs["steps_per_period"]), None))
@@ -224,30 +308,155 @@ def steady_state(ds, transient: int):
     return out
 
 
+_WINDOWED_KINDS = ("time_history", "combined", "overlay")
+
+
 def plot_window(entry: Mapping) -> tuple[float, float] | None:
     """``t_window`` (in ``tau``) of the plotting call: the entry's ``window``
-    (given in forcing periods) for time histories, else None (whole record)."""
+    (given in forcing periods) for time histories (also the time-history column
+    of combined figures and overlays), else None (whole record)."""
     window = entry.get("window")
-    if entry["kind"] != "time_history" or window is None:
+    if entry["kind"] not in _WINDOWED_KINDS or window is None:
         return None
     period = 2.0 * math.pi / float(entry["nu"])
     return (float(window[0]) * period, float(window[1]) * period)
 
 
-def panel_titles(entry: Mapping) -> list[str]:
+def _ic_text(z0, dz0) -> str:
+    f = format_number
+    return rf"$(z_0, z_0') = ({f(z0)}, {f(dz0)})$"
+
+
+def _short(x: float) -> str:
+    return f"{float(x):.3g}"
+
+
+def panel_titles(entry: Mapping, datasets: Sequence | None = None) -> list[str]:
     """Panel titles ``a = ..., (z0, z0') = (..)`` (plus model / e when a panel
-    overrides them), in mathtext."""
+    overrides them), in mathtext; a panel's ``label`` replaces the model / e part.
+
+    A searched panel's initial condition is read from its dataset (``datasets``,
+    one per case of :func:`figure_cases`, in order) and its title ends with the
+    regime found - or says the thesis's regime was not found.
+    """
     titles = []
-    for panel in entry["panels"]:
+    per_panel = len(entry.get("series") or []) if entry["kind"] == "overlay" else 1
+    for i, panel in enumerate(entry["panels"]):
         f = format_number
-        title = rf"$a = {f(panel['a'])}$,  $(z_0, z_0') = ({f(panel['z0'])}, {f(panel['dz0'])})$"
+        ds = datasets[i * per_panel] if datasets is not None else None
+        if panel.get("search") is not None:
+            if ds is None:
+                ic = r"$(z_0, z_0')$ from the regime search"
+            else:
+                ic = _ic_text(_short(ds.attrs["z0"]), _short(ds.attrs["dz0"]))
+        else:
+            ic = _ic_text(panel["z0"], panel["dz0"])
+        title = rf"$a = {f(panel['a'])}$,  {ic}"
         extra = []
-        if panel.get("model") is not None:
-            extra.append(str(panel["model"]))
-        if panel.get("e") is not None:
-            extra.append(rf"$e = {f(panel['e'])}$")
-        titles.append(title + (", " + ", ".join(extra) if extra else ""))
+        if panel.get("label"):
+            extra.append(str(panel["label"]))
+        else:
+            if panel.get("model") is not None:
+                extra.append(str(panel["model"]))
+            if panel.get("e") is not None:
+                extra.append(rf"$e = {f(panel['e'])}$")
+        if panel.get("label"):
+            title = f"{panel['label']}\n{title}"
+        elif extra:
+            title = title + ", " + ", ".join(extra)
+        if panel.get("search") is not None and ds is not None:
+            title += "\n" + search_note(ds.attrs)
+        titles.append(title)
     return titles
+
+
+def search_note(attrs: Mapping) -> str:
+    """One line on a searched panel: the regime found, or that the thesis's
+    regime was not found and what is shown instead."""
+    if int(attrs["search_found"]):
+        return f"{attrs['search_regime']}"
+    target = str(attrs["search_target"]).split(",")[0]
+    return (f"{target} not found ({int(attrs['search_n_ic'])} ICs); "
+            f"shown: {attrs['search_regime']}")
+
+
+def data_note(entry: Mapping, datasets: Sequence) -> str:
+    """Plain-text sentences on what the data say about searched panels (appended
+    to the figure's caption): which panels show the thesis's regime and which
+    do not."""
+    notes = []
+    for i, panel in enumerate(entry["panels"]):
+        if panel.get("search") is None:
+            continue
+        a = datasets[i].attrs
+        tag = f"({chr(ord('a') + i)})"
+        ic = f"(z0, z0') = ({_short(a['z0'])}, {_short(a['dz0'])})"
+        start = f"record from {int(a['record_start_period'])} T"
+        if int(a["search_found"]):
+            notes.append(f"{tag} {a['search_regime']} at {ic}, candidate "
+                         f"{int(a['search_chosen']) + 1} of {int(a['search_n_ic'])}, {start}")
+        else:
+            notes.append(f"{tag} the thesis's regime ({a['search_target']}) was NOT found among "
+                         f"{int(a['search_n_ic'])} initial conditions; shown: "
+                         f"{a['search_regime']} at {ic}, {start}")
+    if not notes:
+        return ""
+    return "Initial-condition search (seeded grazing-orbit sample, first match): " + \
+        "; ".join(notes) + "."
+
+
+def max_deviation(ref, ds, var: str, t_window=None) -> float:
+    """Largest ``|ds[var] - ref[var]|`` over the common finite samples of two runs
+    on the same time grid (within ``t_window``, in tau); NaN if none."""
+    t0, t1 = t_window if t_window is not None else (-np.inf, np.inf)
+    tau_r = np.asarray(ref["tau"].values, dtype=float)
+    tau_d = np.asarray(ds["tau"].values, dtype=float)
+    n = min(tau_r.size, tau_d.size)
+    if n == 0 or not np.allclose(tau_r[:n], tau_d[:n], rtol=0, atol=1e-9 * max(1.0, tau_r[n - 1])):
+        raise ValueError("max_deviation needs runs on the same time grid")
+    y_r = np.asarray(ref[var].values, dtype=float)[:n]
+    y_d = np.asarray(ds[var].values, dtype=float)[:n]
+    keep = (tau_r[:n] >= t0) & (tau_r[:n] <= t1) & np.isfinite(y_r) & np.isfinite(y_d)
+    return float(np.max(np.abs(y_d[keep] - y_r[keep]))) if keep.any() else float("nan")
+
+
+_VAR_SYMBOL = {"q": "q", "dq": "q'"}
+
+
+def plot_arguments(entry: Mapping, datasets: Sequence, caption: str) -> tuple[str, dict]:
+    """The :mod:`roll.plots.response` function of a response figure and its keyword
+    arguments (all but ``out``), from the entry and its datasets (one per case of
+    :func:`figure_cases`, transient dropped).  The caption gets :func:`data_note`."""
+    kind = entry["kind"]
+    datasets = list(datasets)
+    titles = panel_titles(entry, datasets)
+    note = data_note(entry, datasets)
+    caption = f"{caption} {note}".strip()
+    common = {"thesis_figure": entry["thesis"], "caption": caption,
+              "t_window": plot_window(entry)}
+    if kind == "combined":
+        return PLOT_FUNCTIONS[kind], {"datasets": datasets, "labels": titles, **common}
+    if kind == "overlay":
+        series = entry["series"]
+        k = len(series)
+        groups = [datasets[i * k:(i + 1) * k] for i in range(len(entry["panels"]))]
+        variables = ("q", "dq")
+        texts = []
+        for g in groups:
+            row = []
+            for var in variables:
+                parts = []
+                for j in range(1, k):
+                    dev = max_deviation(g[0], g[j], var, common["t_window"])
+                    parts.append(f"{series[j].get('label') or series[j]['model']} {dev:.1e}")
+                row.append(f"max |Δ{_VAR_SYMBOL[var]}|: " + ", ".join(parts) if k > 1 else None)
+            texts.append(row)
+        labels = [s.get("label") or s["model"] for s in series]
+        return PLOT_FUNCTIONS[kind], {"groups": groups, "group_labels": titles,
+                                      "series_labels": labels, "variables": variables,
+                                      "texts": texts, "texts_in_title": True, **common}
+    return PLOT_FUNCTIONS[kind], {"datasets": datasets, "labels": titles,
+                                  "ncols": entry["ncols"], **common}
 
 
 def plain_caption(rst: str) -> str:
@@ -272,14 +481,20 @@ def run_note(entry: Mapping, physics: Mapping, numerics: Mapping) -> str:
               f"C\\ :sub:`5` = {f(physics['c5'])}")
     if entry["kind"] not in RESPONSE_KINDS:
         return f"*Parameters:* {coeffs}."
-    text = (f"*Parameters:* model {entry['model']}, e = {f(entry['e'])}, ν = {f(entry['nu'])}, "
+    mixed = entry["kind"] == "overlay" or any(
+        panel.get("model") is not None or panel.get("e") is not None for panel in entry["panels"])
+    models = ("model and e as in the panel titles, " if mixed
+              else f"model {entry['model']}, e = {f(entry['e'])}, ")
+    text = (f"*Parameters:* {models}ν = {f(entry['nu'])}, "
             f"ζ̄ = {f(physics['zeta'])}, γ = {f(physics['gamma'])}, {coeffs}; "
             f"{int(entry['periods'])} forcing periods T = 2π/ν of "
             f"{int(numerics['steps_per_period'])} RK4 steps, the first "
             f"{int(entry['transient'])} discarded as transient")
-    if entry["kind"] == "time_history" and entry.get("window") is not None:
+    if entry["kind"] in _WINDOWED_KINDS and entry.get("window") is not None:
         w0, w1 = entry["window"]
-        text += f"; the section shown is τ/T = {f(w0)} to {f(w1)}"
+        text += f"; the time-history section shown is τ/T = {f(w0)} to {f(w1)}"
+    if entry["kind"] == "overlay":
+        text += "; series: " + ", ".join(s.get("label") or s["model"] for s in entry["series"])
     return text + "."
 
 

@@ -50,7 +50,8 @@ except WorkflowError as err:
 try:
     F.check_globals(config["physics"], config["numerics"])
     for _fig, _entry in config["figures"].items():
-        F.check_figure(_fig, _entry, config["physics"], config["numerics"])
+        F.check_figure(_fig, _entry, config["physics"], config["numerics"],
+                       config["panel_search"])
 except ParameterError as err:
     raise WorkflowError(f"Invalid config: {err}") from None
 
@@ -63,15 +64,24 @@ if _missing:
         + ", ".join(f"figures.{fig} (workflow/report/{fig}.rst)" for fig in _missing)
     )
 
-# Simulation cases: name -> case dict, and the cases of each response figure.
+# Simulation cases: name -> case dict, and the cases of each response figure;
+# searched cases (initial condition from a regime search) and their searches.
 CASES = {}
+SEARCH_CASES = {}
+SEARCHES = {}
 FIGURE_CASES = {}
 for _fig, _entry in FIGURES.items():
     if _entry["kind"] in F.RESPONSE_KINDS:
         FIGURE_CASES[_fig] = []
-        for _case in F.figure_cases(_entry, config["physics"], config["numerics"]):
-            CASES[F.case_name(_case)] = _case
-            FIGURE_CASES[_fig].append(F.case_name(_case))
+        for _case in F.figure_cases(_entry, config["physics"], config["numerics"],
+                                    config["panel_search"]):
+            _name = F.case_name(_case)
+            if F.is_search_case(_case):
+                SEARCH_CASES[_name] = _case
+                SEARCHES[F.search_name(_case)] = F.search_params(_case)
+            else:
+                CASES[_name] = _case
+            FIGURE_CASES[_fig].append(_name)
 
 
 # --------------------------------------------------------------------------- #
@@ -105,7 +115,34 @@ def case_constraint():
 
 def case_params(wildcards):
     """The case dict of ``{case}`` (every parameter of the simulation)."""
-    return CASES[wildcards.case]
+    return CASES[wildcards.case] if wildcards.case in CASES else SEARCH_CASES[wildcards.case]
+
+
+def search_case_constraint():
+    """Wildcard constraint: the names of every searched simulation case."""
+    return one_of(SEARCH_CASES)
+
+
+def search_constraint():
+    """Wildcard constraint: the names of every regime search."""
+    return one_of(SEARCHES)
+
+
+def search_params(wildcards):
+    """The parameters of the regime search ``{search}``."""
+    return SEARCHES[wildcards.search]
+
+
+def case_search(wildcards):
+    """The regime search a searched case ``{case}`` draws its initial condition from."""
+    return f"results/search/{F.search_name(SEARCH_CASES[wildcards.case])}.nc"
+
+
+def search_targets():
+    """Every regime search, and the table of their outcomes."""
+    if not SEARCHES:
+        return []
+    return ["results/tables/panel_search.csv"]
 
 
 def figure_entry(wildcards):

@@ -547,119 +547,7 @@ properties:
         maximum: 256
         default: 1
       classifier:
-        description: Settings of roll.classify.ClassifySettings (defaults are the library's); periods are forcing periods.
-        type: object
-        additionalProperties: false
-        default: {}
-        properties:
-          k_max:
-            description: Largest period k tested.
-            type: integer
-            minimum: 1
-            maximum: 256
-            default: 32
-          window:
-            description: Stroboscopic samples over which x_j = x_{j-k} must hold.
-            type: integer
-            minimum: 4
-            maximum: 100000
-            default: 64
-          settle_min:
-            description: Bulk transient from the initial condition before any test (>= window + k_max).
-            type: integer
-            minimum: 1
-            maximum: 10000000
-            default: 200
-          chunk:
-            description: Periods per adaptive-settling chunk, also the baseline of the measured contraction (>= window + k_max).
-            type: integer
-            minimum: 2
-            maximum: 1000000
-            default: 100
-          settle_max:
-            description: Bound on the periods from the initial condition to the final run (adaptive settling stops earlier when the samples stop converging).
-            type: integer
-            minimum: 1
-            maximum: 10000000
-            default: 3000
-          conv_tol:
-            description: Converged when a recurrence residual d_k is below conv_tol x attractor size.
-            type: number
-            exclusiveMinimum: 0
-            maximum: 0.001
-            default: 1.0e-9
-          loose_tol:
-            description: A contracting residual below loose_tol x size passes the period test (>= conv_tol).
-            type: number
-            exclusiveMinimum: 0
-            maximum: 0.5
-            default: 0.001
-          min_contraction:
-            description: Decay rate per period below which a residual does not count as contracting (periodic orbits here contract at 0.03-0.11).
-            type: number
-            exclusiveMinimum: 0
-            maximum: 10
-            default: 0.002
-          transient_tol:
-            description: Residuals above transient_tol x size are the set's own size, never a decaying transient (>= loose_tol).
-            type: number
-            exclusiveMinimum: 0
-            maximum: 1
-            default: 0.05
-          size_floor:
-            description: Smallest attractor size used to scale tolerances (the unforced equilibrium has size 0).
-            type: number
-            exclusiveMinimum: 0
-            maximum: 1
-            default: 0.001
-          plateau_chunks:
-            description: Successive chunks without convergence that end adaptive settling.
-            type: integer
-            minimum: 1
-            maximum: 1000
-            default: 2
-          max_rounds:
-            description: Rounds of settling and final run (slow convergence, chaotic transients).
-            type: integer
-            minimum: 1
-            maximum: 100
-            default: 3
-          lyap_periods:
-            description: Length of the final run (Lyapunov exponent, 0-1 test, samples; >= chunk + window + k_max).
-            type: integer
-            minimum: 2
-            maximum: 10000000
-            default: 1000
-          lyap_renorm:
-            description: Periods between renormalisations of the Benettin companion trajectory.
-            type: integer
-            minimum: 1
-            maximum: 1000
-            default: 1
-          lyap_d0:
-            description: Separation of the Benettin companion in the continuous state.
-            type: number
-            exclusiveMinimum: 0
-            maximum: 0.001
-            default: 1.0e-8
-          chaos_threshold:
-            description: Largest Lyapunov exponent per forcing period above which a non-periodic set is chaotic (else modulated).
-            type: number
-            exclusiveMinimum: 0
-            maximum: 10
-            default: 0.01
-          zero_one_c:
-            description: Random frequencies c of the 0-1 test (median over them).
-            type: integer
-            minimum: 1
-            maximum: 10000
-            default: 64
-          seed:
-            description: Seed of the 0-1 test's frequencies.
-            type: integer
-            minimum: 0
-            maximum: 9223372036854775807
-            default: 12345
+        $ref: "#/$defs/classifier_settings"
       table:
         description: The regime table results/tables/regimes.csv (roll.regime_table).
         type: object
@@ -687,6 +575,37 @@ properties:
           pattern: "^fig[0-9]+_[0-9]+[a-z]?$"
         additionalProperties:
           $ref: "#/$defs/bifurcation_diagram"
+  panel_search:
+    description: >
+      Reproducible search for the initial condition of a response panel that names a
+      target regime instead of (z0, z0') (roll.panel_search): the seeded grazing-orbit
+      sample of the bifurcation diagrams is classified and the first candidate, in
+      sample order, with the target regime is drawn; where none has it the figure and
+      its caption say so and the first bounded candidate is shown.
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      n_ic:
+        description: Candidates classified per searched panel (a Halton sample of the grazing orbit with a seeded shift).
+        type: integer
+        minimum: 1
+        maximum: 100000
+        default: 48
+      seed:
+        description: Seed of the shift of the candidate sample.
+        type: integer
+        minimum: 0
+        maximum: 4294967295
+        default: 0
+      threads:
+        description: Numba threads of each search job.
+        type: integer
+        minimum: 1
+        maximum: 256
+        default: 1
+      classifier:
+        $ref: "#/$defs/classifier_settings"
   figures:
     description: >
       Thesis figures to build, keyed by figure id (fig<chapter>_<number>, e.g. fig3_05
@@ -700,6 +619,120 @@ properties:
       $ref: "#/$defs/figure"
 
 $defs:
+  classifier_settings:
+    description: Settings of roll.classify.ClassifySettings (defaults are the library's); periods are forcing periods.
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      k_max:
+        description: Largest period k tested.
+        type: integer
+        minimum: 1
+        maximum: 256
+        default: 32
+      window:
+        description: Stroboscopic samples over which x_j = x_{j-k} must hold.
+        type: integer
+        minimum: 4
+        maximum: 100000
+        default: 64
+      settle_min:
+        description: Bulk transient from the initial condition before any test (>= window + k_max).
+        type: integer
+        minimum: 1
+        maximum: 10000000
+        default: 200
+      chunk:
+        description: Periods per adaptive-settling chunk, also the baseline of the measured contraction (>= window + k_max).
+        type: integer
+        minimum: 2
+        maximum: 1000000
+        default: 100
+      settle_max:
+        description: Bound on the periods from the initial condition to the final run (adaptive settling stops earlier when the samples stop converging).
+        type: integer
+        minimum: 1
+        maximum: 10000000
+        default: 3000
+      conv_tol:
+        description: Converged when a recurrence residual d_k is below conv_tol x attractor size.
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.001
+        default: 1.0e-9
+      loose_tol:
+        description: A contracting residual below loose_tol x size passes the period test (>= conv_tol).
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.5
+        default: 0.001
+      min_contraction:
+        description: Decay rate per period below which a residual does not count as contracting (periodic orbits here contract at 0.03-0.11).
+        type: number
+        exclusiveMinimum: 0
+        maximum: 10
+        default: 0.002
+      transient_tol:
+        description: Residuals above transient_tol x size are the set's own size, never a decaying transient (>= loose_tol).
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1
+        default: 0.05
+      size_floor:
+        description: Smallest attractor size used to scale tolerances (the unforced equilibrium has size 0).
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1
+        default: 0.001
+      plateau_chunks:
+        description: Successive chunks without convergence that end adaptive settling.
+        type: integer
+        minimum: 1
+        maximum: 1000
+        default: 2
+      max_rounds:
+        description: Rounds of settling and final run (slow convergence, chaotic transients).
+        type: integer
+        minimum: 1
+        maximum: 100
+        default: 3
+      lyap_periods:
+        description: Length of the final run (Lyapunov exponent, 0-1 test, samples; >= chunk + window + k_max).
+        type: integer
+        minimum: 2
+        maximum: 10000000
+        default: 1000
+      lyap_renorm:
+        description: Periods between renormalisations of the Benettin companion trajectory.
+        type: integer
+        minimum: 1
+        maximum: 1000
+        default: 1
+      lyap_d0:
+        description: Separation of the Benettin companion in the continuous state.
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.001
+        default: 1.0e-8
+      chaos_threshold:
+        description: Largest Lyapunov exponent per forcing period above which a non-periodic set is chaotic (else modulated).
+        type: number
+        exclusiveMinimum: 0
+        maximum: 10
+        default: 0.01
+      zero_one_c:
+        description: Random frequencies c of the 0-1 test (median over them).
+        type: integer
+        minimum: 1
+        maximum: 10000
+        default: 64
+      seed:
+        description: Seed of the 0-1 test's frequencies.
+        type: integer
+        minimum: 0
+        maximum: 9223372036854775807
+        default: 12345
   thesis:
     description: Thesis figure number, e.g. "3.5" (written into the PNG metadata and the report).
     type: string
@@ -738,16 +771,18 @@ $defs:
         description: >
           What is drawn: potential (Fig. 3.2, restoring moment and potential), orbits
           (Fig. 3.3, unperturbed phase portraits), or a response figure from
-          simulations: time_history, fft, phase, poincare.
+          simulations: time_history, fft, phase, poincare, combined (one row of all
+          four per panel, Figs. 4.2-4.8, 4.17-4.20) or overlay (several models on the
+          same axes, Figs. 4.32-4.34).
         type: string
-        enum: [potential, orbits, time_history, fft, phase, poincare, grid, basins,
-               stability_fraction, stability_boundary]
+        enum: [potential, orbits, time_history, fft, phase, poincare, combined, overlay, grid,
+               basins, stability_fraction, stability_boundary]
     allOf:
       - if: {properties: {kind: {const: potential}}, required: [kind]}
         then: {$ref: "#/$defs/potential_figure"}
       - if: {properties: {kind: {const: orbits}}, required: [kind]}
         then: {$ref: "#/$defs/orbits_figure"}
-      - if: {properties: {kind: {enum: [time_history, fft, phase, poincare]}}, required: [kind]}
+      - if: {properties: {kind: {enum: [time_history, fft, phase, poincare, combined, overlay]}}, required: [kind]}
         then: {$ref: "#/$defs/response_figure"}
       - if: {properties: {kind: {const: grid}}, required: [kind]}
         then: {$ref: "#/$defs/grid_figure"}
@@ -807,9 +842,9 @@ $defs:
     required: [kind, thesis, nu, panels]
     properties:
       kind:
-        description: time_history (q against tau), fft (amplitude spectrum of q), phase (q' against q) or poincare (stroboscopic samples).
+        description: time_history (q against tau), fft (amplitude spectrum of q), phase (q' against q), poincare (stroboscopic samples), combined (a row of all four per panel) or overlay (the series' q and q' on the same axes, with their largest deviation).
         type: string
-        enum: [time_history, fft, phase, poincare]
+        enum: [time_history, fft, phase, poincare, combined, overlay]
       thesis: {$ref: "#/$defs/thesis"}
       model: {$ref: "#/$defs/model"}
       nu:
@@ -840,6 +875,19 @@ $defs:
         minItems: 2
         maxItems: 2
         default: null
+      series:
+        description: Models overlaid on every panel of an overlay figure, the first is the reference of the deviations printed.
+        type: array
+        minItems: 1
+        maxItems: 6
+        items:
+          type: object
+          additionalProperties: false
+          required: [model]
+          properties:
+            model: {description: "Model of this series.", type: string, enum: [elastic, model1, model2, rk, eqdamp]}
+            e: {description: "Restitution of this series, in (0, 1]; null uses the panel's or figure's.", type: [number, "null"], exclusiveMinimum: 0, maximum: 1, default: null}
+            label: {description: "Legend label; null uses the model name.", type: [string, "null"], default: null}
       ncols:
         description: Panels per row.
         type: integer
@@ -862,17 +910,33 @@ $defs:
               minimum: 0
               maximum: 10
             z0:
-              description: Initial Zhuravlev coordinate z0 >= 0 (q0 = qi + z0).
-              type: number
+              description: Initial Zhuravlev coordinate z0 >= 0 (q0 = qi + z0); give z0 and dz0, or search.
+              type: [number, "null"]
               minimum: 0
               maximum: 20
-              default: 0.2
+              default: null
             dz0:
-              description: Initial velocity z0' (= q0').
-              type: number
+              description: Initial velocity z0' (= q0'); give z0 and dz0, or search.
+              type: [number, "null"]
               minimum: -10
               maximum: 10
-              default: 0.0
+              default: null
+            search:
+              description: Target regime whose initial condition the panel_search finds (instead of z0, dz0).
+              type: object
+              additionalProperties: false
+              required: [regime]
+              properties:
+                regime:
+                  description: Regime name of roll.regimes.CLAIM_REGIMES.
+                  type: string
+                  enum: [rollover, period_one, period_one_impact, period_two, multi_periodic, modulated, chaotic, unresolved, periodic]
+                period: {description: "Period k in forcing periods (0 - any).", type: integer, minimum: 0, maximum: 256, default: 0}
+                impacts_per_cycle: {description: "Impacts per k periods (-1 - any).", type: integer, minimum: -1, maximum: 10000, default: -1}
+            label:
+              description: Panel or row label, e.g. "Elastic impact, e = 1"; null names the model / e overrides.
+              type: [string, "null"]
+              default: null
             model:
               description: Model of this panel; null uses the figure's model.
               type: [string, "null"]

@@ -1,4 +1,5 @@
-"""Rule response_figure: draw a time-history / FFT / phase / Poincare figure."""
+"""Rule response_figure: draw a time-history / FFT / phase / Poincare / combined /
+overlay figure from its simulations."""
 import sys
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w", buffering=1)  # noqa: F821
@@ -9,7 +10,5 @@ from roll.plots import response  # noqa: E402
 
 fig, sm = snakemake.params.figure, snakemake  # noqa: F821
 datasets = [figures.steady_state(read_netcdf(p), fig["transient"]) for p in sm.input.sims]
-draw = getattr(response, figures.PLOT_FUNCTIONS[fig["kind"]])
-draw(datasets, figures.panel_titles(fig), sm.output[0], fig["thesis"],
-     figures.plain_caption(sm.params.caption), t_window=figures.plot_window(fig),
-     ncols=fig["ncols"])
+name, kwargs = figures.plot_arguments(fig, datasets, figures.plain_caption(sm.params.caption))
+getattr(response, name)(out=sm.output[0], **kwargs)

@@ -21,8 +21,10 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 
+import matplotlib as mpl
 import numpy as np
 import xarray as xr
+from matplotlib.figure import Figure
 
 from roll.plots import style
 from roll.spectra import amplitude_spectrum
@@ -32,7 +34,12 @@ __all__ = [
     "fft_panels",
     "phase_panels",
     "poincare_panels",
+    "combined_panels",
     "overlay_panels",
+    "draw_time_history",
+    "draw_fft",
+    "draw_phase",
+    "draw_poincare",
     "LABELS",
 ]
 
@@ -155,10 +162,13 @@ def _panel_figure(n: int, draw: Callable[[object, int], None], *, titles: Sequen
     ylabels = [ylabel] * n if isinstance(ylabel, str) else list(ylabel)
     for i, ax in enumerate(axes):
         draw(ax, i)
-        ax.set_title(titles[i])
+        if "\n" in titles[i]:  # a two-line title carries its own "(a)" tag
+            ax.set_title(f"({chr(ord('a') + i)}) {titles[i]}")
+        else:
+            ax.set_title(titles[i])
+            style.panel_label(ax, i)
         ax.set_xlabel(xlabel)
         ax.set_ylabel(ylabels[i])
-        style.panel_label(ax, i)
         if flags and flags[i]:
             _corner_text(ax, flags[i], "upper")
         if texts and texts[i]:
@@ -183,8 +193,84 @@ def _dataset_figure(datasets, labels, draw_one, *, xlabel, ylabel, out, thesis_f
 
 
 # --------------------------------------------------------------------------- #
+# Drawers: one panel of one dataset
+# --------------------------------------------------------------------------- #
+def draw_time_history(ax, ds: xr.Dataset, t_window=None) -> None:
+    """``q`` against ``tau``; barrier dashed; a capsized run's last sample crossed.
+    A run that capsized before ``t_window`` shows the same length of record
+    before its capsize instead."""
+    tau, q = _series(ds, ["q"], t_window)
+    if t_window is not None and tau.size == 0 and _capsized(ds):
+        t_all, _ = _series(ds, ["q"])
+        if t_all.size:
+            span = (t_window[1] - t_window[0]) if None not in t_window else np.inf
+            tau, q = _series(ds, ["q"], (t_all[-1] - span, None))
+    ax.plot(tau, q, color=style.CYCLE[0], linewidth=0.8)
+    _barrier_line(ax, ds, "h")
+    if _capsized(ds) and tau.size:
+        ax.plot(tau[-1], q[-1], marker="x", color=style.CYCLE[1], markersize=6,
+                linestyle="none")
+    if tau.size:
+        ax.set_xlim(tau[0], tau[-1])
+
+
+def draw_fft(ax, ds: xr.Dataset, t_window=None) -> None:
+    """Amplitude spectrum of ``q`` (Hann window, mean removed) over ``t_window``;
+    ``0 <= omega <= 3``; the excitation frequency dotted."""
+    tau, q = _series(ds, ["q"], t_window)
+    if tau.size < 8:
+        ax.text(0.5, 0.5, "record too short\n(capsized)", transform=ax.transAxes,
+                ha="center", va="center", fontsize=8)
+        ax.set_xlim(0.0, FFT_OMEGA_MAX)
+        return
+    omega, amp = amplitude_spectrum(q, _uniform_dt(tau))
+    shown = omega <= FFT_OMEGA_MAX
+    ax.plot(omega[shown], amp[shown], color=style.CYCLE[0], linewidth=0.8)
+    if ds.attrs.get("nu") is not None:
+        ax.axvline(float(ds.attrs["nu"]), color=style.REFERENCE_COLOUR, linestyle=":",
+                   linewidth=0.7, zorder=1)
+    ax.set_xlim(0.0, FFT_OMEGA_MAX)
+    ax.set_ylim(bottom=0.0)
+
+
+def draw_phase(ax, ds: xr.Dataset, t_window=None) -> None:
+    """``q'`` against ``q`` over ``t_window`` with the barrier line."""
+    _, q, dq = _series(ds, ["q", "dq"], t_window)
+    ax.plot(q, dq, color=style.CYCLE[0], linewidth=0.5)
+    _barrier_line(ax, ds, "v")
+
+
+def draw_poincare(ax, ds: xr.Dataset, t_window=None) -> None:
+    """Scatter of the stroboscopic samples ``(q_strobe, dq_strobe)`` (all of them:
+    ``t_window`` is unused, the samples are already post-transient)."""
+    del t_window
+    q = np.asarray(ds["q_strobe"].values, dtype=float)
+    dq = np.asarray(ds["dq_strobe"].values, dtype=float)
+    ok = np.isfinite(q) & np.isfinite(dq)
+    ax.plot(q[ok], dq[ok], linestyle="none", marker="o", markersize=1.5,
+            markeredgewidth=0, color=style.CYCLE[0])
+    _barrier_line(ax, ds, "v")
+
+
+#: kind -> (drawer, x label, y label, column title of combined figures)
+_DRAWERS = {
+    "time_history": (draw_time_history, "tau", "q", "time history"),
+    "fft": (draw_fft, "omega", "amplitude", "FFT"),
+    "phase": (draw_phase, "q", "dq", "phase portrait"),
+    "poincare": (draw_poincare, "q", "dq", "Poincaré map"),
+}
+
+
+# --------------------------------------------------------------------------- #
 # Public figures
 # --------------------------------------------------------------------------- #
+def _kind_figure(kind, datasets, labels, out, thesis_figure, caption, t_window, ncols):
+    draw, xl, yl, _ = _DRAWERS[kind]
+    return _dataset_figure(datasets, labels, lambda ax, ds: draw(ax, ds, t_window),
+                           xlabel=LABELS[xl], ylabel=LABELS[yl], out=out,
+                           thesis_figure=thesis_figure, caption=caption, ncols=ncols)
+
+
 def time_history_panels(datasets, labels, out, thesis_figure: str, caption: str,
                         t_window=None, ncols: int = 2):
     """Roll angle ``q`` against ``tau``, one panel per dataset (e.g. Fig. 3.5).
@@ -194,18 +280,8 @@ def time_history_panels(datasets, labels, out, thesis_figure: str, caption: str,
     finite sample marked with a cross.  ``labels=None`` titles panels
     "a = <amplitude>".  Returns the written path.
     """
-    def draw(ax, ds):
-        tau, q = _series(ds, ["q"], t_window)
-        ax.plot(tau, q, color=style.CYCLE[0], linewidth=0.8)
-        _barrier_line(ax, ds, "h")
-        if _capsized(ds) and tau.size:
-            ax.plot(tau[-1], q[-1], marker="x", color=style.CYCLE[1], markersize=6,
-                    linestyle="none")
-        if tau.size:
-            ax.set_xlim(tau[0], tau[-1])
-
-    return _dataset_figure(datasets, labels, draw, xlabel=LABELS["tau"], ylabel=LABELS["q"],
-                           out=out, thesis_figure=thesis_figure, caption=caption, ncols=ncols)
+    return _kind_figure("time_history", datasets, labels, out, thesis_figure, caption,
+                        t_window, ncols)
 
 
 def fft_panels(datasets, labels, out, thesis_figure: str, caption: str,
@@ -217,53 +293,52 @@ def fft_panels(datasets, labels, out, thesis_figure: str, caption: str,
     the finite samples before any capsize.  Linear axes, ``0 <= omega <= 3``;
     a dotted line marks the excitation frequency ``nu``.
     """
-    def draw(ax, ds):
-        tau, q = _series(ds, ["q"], t_window)
-        omega, amp = amplitude_spectrum(q, _uniform_dt(tau))
-        shown = omega <= FFT_OMEGA_MAX
-        ax.plot(omega[shown], amp[shown], color=style.CYCLE[0], linewidth=0.8)
-        if ds.attrs.get("nu") is not None:
-            ax.axvline(float(ds.attrs["nu"]), color=style.REFERENCE_COLOUR, linestyle=":",
-                       linewidth=0.7, zorder=1)
-        ax.set_xlim(0.0, FFT_OMEGA_MAX)
-        ax.set_ylim(bottom=0.0)
-
-    return _dataset_figure(datasets, labels, draw, xlabel=LABELS["omega"],
-                           ylabel=LABELS["amplitude"], out=out, thesis_figure=thesis_figure,
-                           caption=caption, ncols=ncols)
+    return _kind_figure("fft", datasets, labels, out, thesis_figure, caption, t_window, ncols)
 
 
 def phase_panels(datasets, labels, out, thesis_figure: str, caption: str,
                  t_window=None, ncols: int = 2):
     """Phase portraits ``q'`` against ``q`` with the barrier line (e.g. Fig. 3.7)."""
-    def draw(ax, ds):
-        _, q, dq = _series(ds, ["q", "dq"], t_window)
-        ax.plot(q, dq, color=style.CYCLE[0], linewidth=0.5)
-        _barrier_line(ax, ds, "v")
-
-    return _dataset_figure(datasets, labels, draw, xlabel=LABELS["q"], ylabel=LABELS["dq"],
-                           out=out, thesis_figure=thesis_figure, caption=caption, ncols=ncols)
+    return _kind_figure("phase", datasets, labels, out, thesis_figure, caption, t_window, ncols)
 
 
 def poincare_panels(datasets, labels, out, thesis_figure: str, caption: str,
                     t_window=None, ncols: int = 2):
-    """Poincare maps: scatter of ``(q_strobe, dq_strobe)`` (e.g. Fig. 3.8).
+    """Poincare maps: scatter of ``(q_strobe, dq_strobe)`` (e.g. Fig. 3.8)."""
+    return _kind_figure("poincare", datasets, labels, out, thesis_figure, caption, t_window,
+                        ncols)
 
-    ``t_window`` is accepted for a uniform signature but unused (the strobe
-    samples are already post-transient).
+
+def combined_panels(datasets, labels, out, thesis_figure: str, caption: str,
+                    t_window=None, spectrum_window=None, kinds=tuple(_DRAWERS)):
+    """One row per dataset - time history, FFT, phase portrait, Poincare map
+    (thesis Figs. 4.2-4.8, 4.17-4.20) - each row headed "(a) <label>".
+
+    ``t_window`` is the section of the time history; the spectrum and the phase
+    portrait use ``spectrum_window`` (default: the whole post-transient record).
+    A capsized run is flagged in its row header.  Returns the written path.
     """
-    del t_window
-
-    def draw(ax, ds):
-        q = np.asarray(ds["q_strobe"].values, dtype=float)
-        dq = np.asarray(ds["dq_strobe"].values, dtype=float)
-        ok = np.isfinite(q) & np.isfinite(dq)
-        ax.plot(q[ok], dq[ok], linestyle="none", marker="o", markersize=1.5,
-                markeredgewidth=0, color=style.CYCLE[0])
-        _barrier_line(ax, ds, "v")
-
-    return _dataset_figure(datasets, labels, draw, xlabel=LABELS["q"], ylabel=LABELS["dq"],
-                           out=out, thesis_figure=thesis_figure, caption=caption, ncols=ncols)
+    datasets = list(datasets)
+    if not datasets:
+        raise ValueError("need at least one dataset")
+    labels = _labels(datasets, labels)
+    kinds = list(kinds)
+    style.apply()
+    width = style.FIG_WIDTH_IN + 1.0
+    fig = Figure(figsize=(width, len(datasets) * (width / len(kinds)) * 0.95 + 0.3),
+                 layout="constrained")
+    rows = fig.subfigures(len(datasets), 1, squeeze=False)[:, 0]
+    for r, (sub, ds) in enumerate(zip(rows, datasets)):
+        head = f"({chr(ord('a') + r)}) {labels[r]}" + ("  [capsized]" if _capsized(ds) else "")
+        sub.suptitle(head, x=0.01, ha="left", fontsize=mpl.rcParams["axes.titlesize"])
+        axes = sub.subplots(1, len(kinds), squeeze=False)[0]
+        for c, (ax, kind) in enumerate(zip(axes, kinds)):
+            draw, xl, yl, title = _DRAWERS[kind]
+            draw(ax, ds, t_window if kind == "time_history" else spectrum_window)
+            ax.set_xlabel(LABELS[xl])
+            ax.set_ylabel(LABELS[yl])
+            ax.set_title(title)
+    return style.save(fig, out, thesis_figure, caption)
 
 
 def _xy(ds: xr.Dataset, var: str, t_window) -> tuple[np.ndarray, np.ndarray]:
@@ -284,7 +359,8 @@ def _var_label(ds: xr.Dataset, var: str) -> str:
 
 
 def overlay_panels(groups, group_labels, series_labels, out, thesis_figure: str, caption: str,
-                   variables=("q", "dq"), texts: _TextSpec = None, t_window=None):
+                   variables=("q", "dq"), texts: _TextSpec = None, t_window=None,
+                   texts_in_title: bool = False):
     """Comparison figure: several models overlaid on the same axes.
 
     Parameters
@@ -304,6 +380,8 @@ def overlay_panels(groups, group_labels, series_labels, out, thesis_figure: str,
         draw nothing.
     t_window
         Optional ``(tau0, tau1)`` section.
+    texts_in_title
+        Write each text as a second title line instead of a box on the data.
 
     Series differ in colour *and* line style so they stay distinct in
     greyscale.  Returns the written path.
@@ -332,11 +410,15 @@ def overlay_panels(groups, group_labels, series_labels, out, thesis_figure: str,
     first = groups[0][0]
     dims = {first[v].dims[0] for v in variables}
     xlabel = LABELS["tau"] if dims == {"time"} else ", ".join(sorted(dims))
+    titles = [str(group_labels[i // ncols]) for i in range(len(groups) * ncols)]
+    flat = _flat_texts(texts, len(groups), ncols)
+    if texts_in_title:
+        titles = [t if x is None else f"{t}\n{x}" for t, x in zip(titles, flat)]
+        flat = None
     return _panel_figure(
         len(groups) * ncols, draw,
-        titles=[str(group_labels[i // ncols]) for i in range(len(groups) * ncols)],
+        titles=titles,
         xlabel=xlabel, ylabel=[_var_label(first, variables[i % ncols])
                                for i in range(len(groups) * ncols)],
         out=out, thesis_figure=thesis_figure, caption=caption, ncols=ncols,
-        texts=_flat_texts(texts, len(groups), ncols),
-        legend=(handles, [str(s) for s in series_labels]))
+        texts=flat, legend=(handles, [str(s) for s in series_labels]))

@@ -1,0 +1,217 @@
+"""Reproducible search for an initial condition that shows a named regime.
+
+The thesis gives no initial conditions for its Chapter 3 response records
+(Figs. 3.5-3.8, 3.11-3.14, 3.17-3.20); it names the regime each panel shows
+("(d) a = 0.094 (Period four)").  :func:`search_initial_condition` picks one by a
+documented rule that anyone can rerun:
+
+1. candidates: the seeded, space-filling sample of the grazing-orbit domain
+   H <= H_g of :func:`roll.mappers.bifurcation.grazing_sample` (the same sample
+   the bifurcation diagrams use), in sample order;
+2. every candidate is classified by :func:`roll.classify.classify_batch`
+   (adaptive settling, period test, Lyapunov exponent, 0-1 test);
+3. the chosen candidate is the **first** one, in sample order, whose regime
+   matches the target (:func:`roll.regime_table.regime_matches`: the regime name,
+   and the period k and impacts per k periods where the target states them);
+4. if none matches, the search says so (``found = 0``) and the first bounded
+   candidate (not rollover, not unresolved) is shown instead - never a forced one;
+   if every candidate capsizes, the first candidate.
+
+The dataset keeps every candidate's classification, so the choice can be checked
+and the regimes that do occur at that (model, nu, a, e) are on record.
+:func:`panel_dataset` then integrates the chosen initial condition: first the
+``settle_periods`` the classifier needed to reach the regime (no dense output),
+then the record drawn, continued exactly from the settled native state (the
+forcing is T-periodic, so the record's tau = 0 is tau = settle T of the run).
+"""
+from __future__ import annotations
+
+import json
+from collections.abc import Mapping
+
+import numpy as np
+import xarray as xr
+
+from roll.classify import ClassifySettings, classify_batch
+from roll.io import flag_attrs
+from roll.mappers.bifurcation import grazing_sample
+from roll.params import Numerics, ParameterError, RollParams, check_periods
+from roll.regimes import REGIMES, check_target, describe_regime, regime_matches, target_text
+from roll.simulate import simulate, trajectory_dataset
+
+__all__ = ["search_initial_condition", "search_arguments", "panel_dataset", "panel_arguments",
+           "search_table", "write_search_table", "TABLE_COLUMNS"]
+
+def search_arguments(case: Mapping) -> dict:
+    """Keyword arguments of :func:`search_initial_condition` for a searched case of
+    :func:`roll.figures.figure_cases` (``params``, ``target``, ``n_ic``, ``seed``,
+    ``numerics``, ``settings``); every value is range-checked, errors name the key."""
+    params = RollParams(**{k: case[k] for k in RollParams.field_names()})
+    target = check_target(case["search"])
+    n_ic = check_periods("panel_search.n_ic", case["search_n_ic"], 1, 100000)
+    seed = case["search_seed"]
+    if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**32:
+        raise ParameterError(f"panel_search.seed = {seed!r} is out of range: allowed "
+                             "integers [0, 2**32)", "seed")
+    try:
+        settings = ClassifySettings.from_mapping(case.get("classifier") or {})
+    except ParameterError as err:
+        raise ParameterError(f"panel_search.classifier: {err}") from None
+    numerics = Numerics(case["steps_per_period"], case["max_events_per_step"])
+    return {"params": params, "target": target, "n_ic": n_ic, "seed": seed,
+            "numerics": numerics, "settings": settings}
+
+
+def _attrs(units, long_name, **kw):
+    return {"units": units, "long_name": long_name, **kw}
+
+
+def search_initial_condition(params: RollParams, target: Mapping, n_ic: int = 48, seed: int = 0,
+                             numerics: Numerics = Numerics(),
+                             settings: ClassifySettings = ClassifySettings(),
+                             threads: int = 1) -> xr.Dataset:
+    """Classify the grazing-orbit sample at ``params`` and pick the initial
+    condition shown for ``target`` (module docstring).
+
+    Returns a dataset with dimension ``candidate`` (every candidate's z0, z0',
+    regime, period, impacts per cycle, exponent, 0-1 statistic, settling periods
+    and whether it matches) and attributes ``found`` (1/0), ``chosen`` (index),
+    ``z0``, ``dz0``, ``settle_periods`` of the chosen one, ``chosen_regime`` and
+    ``target_*``.
+    """
+    t = check_target(target)
+    n_ic = check_periods("n_ic", n_ic, 1, 100000)
+    z0, dz0 = grazing_sample(params, n_ic, seed)
+    r = classify_batch(params, z0 + params.qi, dz0, numerics, settings, threads, n_samples=1)
+    match = np.array([regime_matches(t, int(r.regime[i]), int(r.period[i]),
+                                     int(r.impacts_per_cycle[i])) for i in range(n_ic)])
+    bounded = np.array([REGIMES[g] not in ("rollover", "unresolved") for g in r.regime])
+    if match.any():
+        chosen, rule = int(np.argmax(match)), "first candidate with the target regime"
+    elif bounded.any():
+        chosen, rule = int(np.argmax(bounded)), "target not found: first bounded candidate"
+    else:
+        chosen, rule = 0, "target not found and every candidate capsizes: first candidate"
+    n_reg = len(REGIMES)
+    data = {
+        "regime": ("candidate", r.regime.astype(np.int8), _attrs(
+            "1", "response regime", **flag_attrs(range(n_reg), REGIMES))),
+        "period": ("candidate", r.period.astype(np.int16), _attrs(
+            "1", "period k in forcing periods (0: not periodic)")),
+        "impacts_per_cycle": ("candidate", r.impacts_per_cycle.astype(np.int32), _attrs(
+            "1", "impacts per k forcing periods (-1: not periodic)")),
+        "lyapunov": ("candidate", r.lyapunov, _attrs(
+            "1", "largest Lyapunov exponent per forcing period")),
+        "zero_one": ("candidate", r.zero_one, _attrs("1", "0-1 test for chaos K")),
+        "settle_periods": ("candidate", r.settle_periods.astype(np.int32), _attrs(
+            "1", "forcing periods from the initial condition to the final run")),
+        "matches": ("candidate", match.astype(np.int8), _attrs(
+            "1", "regime matches the target", **flag_attrs([0, 1], ["no", "yes"]))),
+    }
+    coords = {
+        "candidate": ("candidate", np.arange(n_ic, dtype=np.int32),
+                      _attrs("1", "candidate index (grazing-orbit sample order)")),
+        "z0": ("candidate", z0, _attrs("1", "initial Zhuravlev coordinate z0 = q0 - q_i")),
+        "dz0": ("candidate", dz0, _attrs("1", "initial roll rate z0' = q0'")),
+    }
+    attrs = dict(params.as_dict())
+    attrs.update(
+        target_regime=t["regime"], target_period=t["period"],
+        target_impacts_per_cycle=t["impacts_per_cycle"], target_text=target_text(t),
+        found=int(match.any()), n_found=int(match.sum()), chosen=chosen, selection_rule=rule,
+        z0=float(z0[chosen]), dz0=float(dz0[chosen]),
+        settle_periods=int(r.settle_periods[chosen]),
+        chosen_regime=describe_regime(r.regime[chosen], r.period[chosen],
+                                      r.impacts_per_cycle[chosen]),
+        n_ic=int(n_ic), seed=int(seed), classifier=json.dumps(settings.as_dict()),
+        steps_per_period=numerics.steps_per_period,
+        max_events_per_step=numerics.max_events_per_step,
+        title=f"initial-condition search for {target_text(t)}, model {params.model}",
+    )
+    return xr.Dataset(data, coords=coords, attrs=attrs)
+
+
+def panel_dataset(params: RollParams, search: xr.Dataset, periods: int,
+                  numerics: Numerics = Numerics()) -> xr.Dataset:
+    """The record drawn for a searched panel: the chosen initial condition is
+    integrated for its ``settle_periods`` (no dense output), then for ``periods``
+    more, continued exactly from the settled native state; returns the
+    :func:`roll.simulate.trajectory_dataset` of that record (its tau = 0 is
+    tau = settle T of the run) with the search outcome in its attributes."""
+    periods = check_periods("periods", periods, 1)
+    z0, dz0 = float(search.attrs["z0"]), float(search.attrs["dz0"])
+    settle = int(search.attrs["settle_periods"])
+    q0 = params.qi + z0
+    native0 = None
+    if settle > 0:
+        pre = simulate(params, q0, dz0, settle, numerics, dense=False)
+        if not pre.capsized:
+            native0 = pre.final_native
+        else:  # capsized while settling: show the run from the initial condition
+            settle = 0
+    traj = simulate(params, q0, dz0, periods, numerics, native0=native0)
+    ds = trajectory_dataset(traj)
+    ds.attrs.update(
+        z0=z0, dz0=dz0, q0=q0, record_start_period=settle,
+        search_found=int(search.attrs["found"]), search_chosen=int(search.attrs["chosen"]),
+        search_n_ic=int(search.attrs["n_ic"]), search_seed=int(search.attrs["seed"]),
+        search_target=str(search.attrs["target_text"]),
+        search_regime=str(search.attrs["chosen_regime"]),
+        search_rule=str(search.attrs["selection_rule"]),
+        title=f"roll trajectory, model {params.model}, initial condition from a regime search",
+    )
+    return ds
+
+
+def panel_arguments(case: Mapping) -> dict:
+    """Keyword arguments of :func:`panel_dataset` (all but ``search``) for a
+    searched case: ``params``, ``periods``, ``numerics``, range-checked."""
+    params = RollParams(**{k: case[k] for k in RollParams.field_names()})
+    return {"params": params, "periods": check_periods("periods", case["periods"], 1),
+            "numerics": Numerics(case["steps_per_period"], case["max_events_per_step"])}
+
+
+#: Columns of results/tables/panel_search.csv.
+TABLE_COLUMNS = ("model", "e", "nu", "a", "target", "found", "candidates", "n_found",
+                 "chosen", "z0", "dz0", "settle_periods", "regime_shown", "regimes_in_sample",
+                 "seed")
+
+
+def search_table(datasets) -> list[dict]:
+    """One row per search dataset: the target, whether it was found, the initial
+    condition chosen and the count of every regime among the candidates."""
+    rows = []
+    for ds in datasets:
+        a = ds.attrs
+        counts: dict[str, int] = {}
+        for r, k, i in zip(ds["regime"].values, ds["period"].values,
+                           ds["impacts_per_cycle"].values):
+            d = describe_regime(r, k, i)
+            counts[d] = counts.get(d, 0) + 1
+        rows.append({
+            "model": a["model"], "e": a["e"], "nu": a["nu"], "a": a["a"],
+            "target": a["target_text"], "found": "yes" if int(a["found"]) else "no",
+            "candidates": int(a["n_ic"]), "n_found": int(a["n_found"]),
+            "chosen": int(a["chosen"]), "z0": f"{float(a['z0']):.6g}",
+            "dz0": f"{float(a['dz0']):.6g}", "settle_periods": int(a["settle_periods"]),
+            "regime_shown": a["chosen_regime"],
+            "regimes_in_sample": "; ".join(f"{k}: {v}" for k, v in
+                                           sorted(counts.items(), key=lambda kv: -kv[1])),
+            "seed": int(a["seed"]),
+        })
+    rows.sort(key=lambda r: (r["model"], float(r["e"]), float(r["nu"]), float(r["a"])))
+    return rows
+
+
+def write_search_table(rows: list[dict], path):
+    """Write :func:`search_table` rows as CSV atomically."""
+    import csv
+    import io as _io
+
+    from roll.io import atomic_text
+
+    buf = _io.StringIO()
+    w = csv.DictWriter(buf, fieldnames=TABLE_COLUMNS, lineterminator="\n")
+    w.writeheader()
+    w.writerows(rows)
+    return atomic_text(path, buf.getvalue())
