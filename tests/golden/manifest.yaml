@@ -25,6 +25,12 @@ goldens:
   eqdamp_surface_wide.nc:
     output: results/eqdamp/surface_wide.nc
     what: one equivalent-damping error surface (qi, nu, e), both readings
+  search_elastic_nu0.88_a0.094.nc:
+    output: results/search/elastic_nu0.88_a0.094_e1_Smulti_periodic-k4-i2-n4-s0_N64_M256.nc
+    what: the initial-condition search of Fig. 3.5(d) (period-4 target), every candidate classified
+  sim_model2_fig4_34.nc:
+    output: results/sims/model2_nu0.88_a0.12_e0.8_z0.2_dz0_P10_N64_M256.nc
+    what: the Model 2 run of Fig. 4.34 (a = 0.12, e = 0.8, from (0.2, 0))
   experiment_identification.csv:
     output: results/tables/experiment_identification.csv
     what: the chapter-5 identification table
