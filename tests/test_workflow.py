@@ -150,7 +150,13 @@ def test_smoke_run_produces_every_figure(smoke_run):
         assert (smoke_run / "results" / "logs" / "figures" / f"{fig}.log").is_file()
         assert (smoke_run / "results" / "benchmarks" / "figures" / f"{fig}.tsv").is_file()
     sims = sorted((smoke_run / "results" / "sims").glob("*.nc"))
-    assert sims and all("_P40_N64_" in s.name for s in sims)  # the smoke settings reached the runs
+    # the smoke settings reached the runs: 64 steps per period, the smoke record lengths
+    assert sims and all("_N64_" in s.name for s in sims)
+    smoke = yaml.safe_load((smoke_run / "config" / "smoke.yaml").read_text())["figures"]
+    lengths = {f"_P{f['periods']}_" for f in smoke.values() if "periods" in f}
+    assert all(any(p in s.name for p in lengths) for s in sims)
+    searched = [s for s in sims if "_S" in s.name]
+    assert len(searched) == 14 and all("-n4-s0_P40_" in s.name for s in searched)
 
 
 def test_smoke_run_is_up_to_date(smoke_run):
