@@ -112,9 +112,9 @@ figures:
       - {a: 0.07,  search: {regime: modulated}}
       - {a: 0.096, search: {regime: multi_periodic}}
       - {a: 0.12,  search: {regime: multi_periodic, period: 3}}
-  fig3_12: {<<: *nu094, kind: fft, thesis: "3.12"}
-  fig3_13: {<<: *nu094, kind: phase, thesis: "3.13"}
-  fig3_14: {<<: *nu094, kind: poincare, thesis: "3.14"}
+  fig3_12: {<<: *nu094, kind: fft, thesis: "3.12"}          # (anchors: one level of
+  fig3_13: {<<: *nu094, kind: phase, thesis: "3.13"}        # merge only - PyYAML drops
+  fig3_14: {<<: *nu094, kind: poincare, thesis: "3.14"}     # overrides of nested merges)
   fig3_17: &nu12
     <<: *nu088
     thesis: "3.17"
@@ -193,7 +193,7 @@ figures:
       - {a: 0.104, z0: 0.65, dz0: -0.33, model: model1, e: 0.8, label: "Model 1, e = 0.8"}
 
   # --- Sec. 4.3.2, Model 1 vs Model 2, e = 0.8, nu = 0.88: Figs. 4.17-4.20 --------
-  fig4_17: &m1_m2
+  fig4_17:
     <<: *el_m1
     thesis: "4.17"
     model: model1
@@ -202,20 +202,26 @@ figures:
       - {a: 0.084, z0: 0.01, dz0: 0.01, label: "Model 1"}
       - {a: 0.084, z0: 0.01, dz0: 0.01, model: model2, label: "Model 2"}
   fig4_18:
-    <<: *m1_m2
+    <<: *el_m1
     thesis: "4.18"
+    model: model1
+    e: 0.8
     panels:
       - {a: 0.12, z0: 0.01, dz0: 0.01, label: "Model 1"}
       - {a: 0.12, z0: 0.01, dz0: 0.01, model: model2, label: "Model 2"}
   fig4_19:
-    <<: *m1_m2
+    <<: *el_m1
     thesis: "4.19"
+    model: model1
+    e: 0.8
     panels:
       - {a: 0.12, z0: 0.01, dz0: 0.03, label: "Model 1"}
       - {a: 0.12, z0: 0.01, dz0: 0.03, model: model2, label: "Model 2"}
   fig4_20:
-    <<: *m1_m2
+    <<: *el_m1
     thesis: "4.20"
+    model: model1
+    e: 0.8
     panels:
       - {a: 0.12, z0: 0.19, dz0: 0.13, label: "Model 1"}
       - {a: 0.12, z0: 0.19, dz0: 0.13, model: model2, label: "Model 2"}

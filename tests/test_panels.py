@@ -218,3 +218,28 @@ def test_a_run_that_capsized_in_the_transient_is_shown_whole():
     assert int(ds["capsized"].values) == 1
     kept = F.steady_state(ds, 20)
     assert kept.attrs["capsized_before_transient"] == 1 and kept.sizes["time"] == ds.sizes["time"]
+
+
+def test_config_cases_have_the_thesis_parameters():
+    """The chapter-4 figures' runs carry the thesis's (model, e) per row - a guard
+    against YAML merge keys silently dropping an override."""
+    from pathlib import Path
+
+    import yaml
+
+    cfg = yaml.safe_load((Path(__file__).resolve().parents[1] / "config/config.yaml").read_text())
+    figs = cfg["figures"]
+
+    def rows(fig):
+        return [(c["model"], c["e"]) for c in F.figure_cases(figs[fig], PHYSICS, NUMERICS, SEARCH)]
+
+    for n in range(2, 9):
+        assert rows(f"fig4_{n:02d}") == [("elastic", 1.0), ("model1", 0.8)]
+    for n in range(17, 21):
+        assert rows(f"fig4_{n}") == [("model1", 0.8), ("model2", 0.8)]
+    for n, e in ((32, 1.0), (33, 0.9), (34, 0.8)):
+        assert rows(f"fig4_{n}") == [("model2", e), ("model1", e), ("rk", e)]
+    for fig, nu in (("fig3_05", 0.88), ("fig3_11", 0.94), ("fig3_17", 1.2)):
+        for k in range(4):
+            f = figs[f"fig3_{int(fig[-2:]) + k:02d}"]
+            assert f["nu"] == nu and f["panels"] == figs[fig]["panels"]
