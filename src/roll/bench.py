@@ -8,8 +8,12 @@ steps per period with impact location, early stop at capsize.  For each model it
 prints RK4 steps/s and trajectories/s of the lane kernel with 1 and 2 threads
 and of the plain scalar kernel with 1 thread, and, in the same run, scipy's
 DOP853 (rtol 1e-9, restarted at each impact) on a 20-trajectory subset, with the
-ratios; it checks that the lane and scalar kernels give identical capsize flags
-(and identical everything else) on W.  Numbers are printed, not asserted.
+ratios; every time is the best of ``--repeat`` runs, as the machine may be
+shared.  It checks that the lane kernel (1 and 2 threads) and the scalar kernel
+give identical capsize flags (and identical everything else) on W.  Numbers are
+printed, not asserted.
+
+    python -m roll.bench [--repeat 3] [--lane-width 64] [--scipy 20]
 """
 from __future__ import annotations
 
@@ -18,7 +22,7 @@ import time
 
 import numpy as np
 
-from roll.batch import run_batch
+from roll.batch import DEFAULT_LANE_WIDTH, run_batch
 from roll.mappers.basins import basin_grid
 from roll.params import MODELS, Numerics, RollParams
 
@@ -78,6 +82,10 @@ def main(argv=None) -> int:
     ap.add_argument("--periods", type=int, default=100, help="forcing periods (default 100)")
     ap.add_argument("--models", default=",".join(MODELS), help="comma-separated models")
     ap.add_argument("--scipy", type=int, default=20, help="trajectories for scipy DOP853 (0: skip)")
+    ap.add_argument("--repeat", type=int, default=3,
+                    help="runs per kernel, the best time is kept (default 3)")
+    ap.add_argument("--lane-width", type=int, default=DEFAULT_LANE_WIDTH,
+                    help=f"lanes per block of the lane kernel (default {DEFAULT_LANE_WIDTH})")
     args = ap.parse_args(argv)
     N = 128
     num = Numerics(N)
@@ -86,21 +94,27 @@ def main(argv=None) -> int:
         z0, dz0, inside = basin_grid(P, args.n)
         iz, iv = np.nonzero(inside)
         q0, dq0 = z0[iz] + P.qi, dz0[iv]
-        run_batch(P, q0[:8], dq0[:8], 2, num, 1, kernel="lanes")  # compile / load cache
+        lw = args.lane_width
+        # compile / load the cache
+        run_batch(P, q0[:8], dq0[:8], 2, num, 1, kernel="lanes", lane_width=lw)
         run_batch(P, q0[:8], dq0[:8], 2, num, 1, kernel="scalar")
         rows = {}
         results = {}
         for label, kernel, threads in (("scalar, 1 thread", "scalar", 1),
                                        ("lanes, 1 thread", "lanes", 1),
                                        ("lanes, 2 threads", "lanes", 2)):
-            t0 = time.perf_counter()
-            res = run_batch(P, q0, dq0, args.periods, num, threads, kernel=kernel)
-            dt = time.perf_counter() - t0
+            dt = np.inf
+            for _ in range(max(1, args.repeat)):
+                t0 = time.perf_counter()
+                res = run_batch(P, q0, dq0, args.periods, num, threads, kernel=kernel,
+                                lane_width=lw)
+                dt = min(dt, time.perf_counter() - t0)
             rows[label] = (_steps(res, P, N, args.periods) / dt, len(q0) / dt)
             results[label] = res
-        ref, fast = results["scalar, 1 thread"], results["lanes, 2 threads"]
-        same = all(np.array_equal(getattr(ref, k), getattr(fast, k), equal_nan=True)
-                   for k in ("status", "tau_end", "n_impacts", "final"))
+        ref = results["scalar, 1 thread"]
+        same = all(np.array_equal(getattr(ref, k), getattr(results[lab], k), equal_nan=True)
+                   for lab in ("lanes, 1 thread", "lanes, 2 threads")
+                   for k in ("status", "tau_end", "n_impacts", "n_sticks", "final"))
         print(f"\nmodel {model}: W = {len(q0)} trajectories x {args.periods} periods, "
               f"N = {N}, capsized {ref.capsized.mean():.3f}")
         base = rows["scalar, 1 thread"]
@@ -111,7 +125,10 @@ def main(argv=None) -> int:
         if args.scipy:
             k = min(args.scipy, len(q0))
             idx = np.linspace(0, len(q0) - 1, k).astype(int)
-            dt, caps = scipy_dop853(P, q0[idx], dq0[idx], args.periods)
+            dt = np.inf
+            for _ in range(max(1, args.repeat)):
+                dt_r, caps = scipy_dop853(P, q0[idx], dq0[idx], args.periods)
+                dt = min(dt, dt_r)
             tps = k / dt
             print(f"  scipy DOP853 ({k} traj) {tps:10.2f} traj/s; lanes/1 thread is "
                   f"{rows['lanes, 1 thread'][1] / tps:8.0f}x, lanes/2 threads "

@@ -4,17 +4,38 @@ All lanes of a block share the forcing phase (the step index modulo N), so the
 stage values of sin(nu tau) are scalars read once from the table and the RK4
 stage arithmetic runs as a vectorisable loop over lanes (the *fast path*).  A
 lane goes through the scalar event-handling step :func:`roll.integrate._advance_step`
-(the *slow path*) whenever the screen below says an event could happen in the
-step: the screen applies exactly the scalar kernel's candidate tests to the same
-numbers, so a lane's result is bit-identical to the scalar kernel's whatever the
-lane width or thread count.  Lanes that capsize or finish are retired and refilled
-with the next initial condition at the next period boundary (tau = k T, where a
-new trajectory's forcing phase is zero).
+(the *slow path*) whenever the scalar kernel's own candidate test
+(:func:`_exact_candidate`) says an event could happen in the step.  Two cheaper
+tests, each a superset of it, pick the lanes to test: a branch-free screen in the
+fast path (:func:`_screen`, signs only) and, for the lanes it flags, a scalar bound
+on the Hermite minimum (:func:`_maybe_candidate`).  So a lane's result is
+bit-identical to the scalar kernel's whatever the lane width or thread count.
+Lanes that capsize or finish are retired and refilled with the next initial
+condition at the next period boundary (tau = k T, where a new trajectory's
+forcing phase is zero).
+
+Layout.  The L lanes of a block are grouped in chunks of :data:`W` lanes (a
+compile-time constant, so that the lane loop of a chunk is straight-line SIMD
+code; L is rounded up to whole chunks, the extra lanes stay idle).  The whole lane
+state of a block lives in one float64 array ``S``: chunk c holds :data:`NFIELD`
+fields of W values each: two state buffers (x, first RK stage k) that swap roles
+every step, and the mode (as a float).  One array with fields at constant offsets
+lets LLVM prove that the loads and stores of a chunk step never alias, so no
+runtime alias checks run per step, and the step is inlined in the block loop: no
+call, no reference counting, no argument unpacking.  The screen returns the
+flagged lanes of a chunk as a bit mask, so a step with no flagged lane costs one
+test.  Lanes that are idle or have finished hold NaN states, which no screen test
+flags.  When no initial conditions are left, the live lanes are packed into the
+first chunks at each period boundary, so that the tail of a block does not step
+empty chunks.  The block loop asks LLVM for 512-bit vectors where the CPU has
+them (:func:`_prefer_wide_vectors`).
 """
 from __future__ import annotations
 
 import numpy as np
-from numba import njit, prange
+from numba import carray, njit, prange, types
+from numba.cpython.unsafe.numbers import trailing_zeros
+from numba.extending import intrinsic
 
 from roll import models as M
 from roll.integrate import (
@@ -22,18 +43,154 @@ from roll.integrate import (
     STATUS_OK, _advance_step, _hermite_extremum, _rk4, _surface_coeffs, init_state,
     initial_state,
 )
-from roll.params import P_NU
+from roll.models.common import sign_of
+from roll.params import P_K, P_NU, P_QCAP, P_QI
+
+W = 16  # lanes per chunk (4 AVX2 / 2 AVX-512 vectors of float64)
+# fields of a chunk in S, W values each: two (x0, x1, k0, k1) buffers, mode
+BUF_A, BUF_B, FLD_MODE = 0, 4, 8
+NFIELD = 9
+CHUNK = NFIELD * W
+
+
+@intrinsic
+def _prefer_wide_vectors(typingctx):
+    """Ask LLVM to vectorise the calling function with 512-bit vectors where the
+    CPU has them (the x86 default for AVX-512 CPUs is 256 bits).  Lanes compute
+    the same IEEE operations at any width, so this changes timing only."""
+    def codegen(context, builder, signature, args):
+        try:  # a string attribute; llvmlite's attribute set only knows enum attributes
+            set.add(builder.function.attributes, '"prefer-vector-width"="512"')
+        except Exception:  # pragma: no cover - an llvmlite without this layout
+            pass
+        return context.get_dummy_value()
+    return types.none(), codegen
+
+
+@intrinsic
+def _data_pointer(typingctx, arr):
+    """Pointer to the data of a contiguous array (see :func:`_unowned`)."""
+    if not isinstance(arr, types.Array) or arr.layout != "C":
+        return None
+
+    def codegen(context, builder, signature, args):
+        return context.make_array(signature.args[0])(context, builder, args[0]).data
+    return types.CPointer(arr.dtype)(arr), codegen
 
 
 @njit(cache=True, inline="always")
-def _screen(model, mode, k, ns, x0, x1, y0, y1, k0, k1, e0, e1, H, p):
-    """Cheap, branch-free superset test of the scalar kernel's candidate tests."""
-    c0, c1, c2 = _surface_coeffs(model, mode, k, ns, p)
-    g0 = c0 * x0 + c1 * x1 + c2
-    g1 = c0 * y0 + c1 * y1 + c2
-    d0 = (c0 * k0 + c1 * k1) * H
-    d1 = (c0 * e0 + c1 * e1) * H
-    return (g1 < 0.0) | (g0 <= 0.0) | ((d0 < 0.0) & (d1 > 0.0))
+def _unowned(arr):
+    """A flat view of the C-contiguous ``arr`` that holds no reference to it.
+
+    Passing an array to a jitted function increments and decrements its
+    reference count, two atomic operations (which also drain the store buffer)
+    per array and call; for the slow-path step they cost as much as a fifth of
+    the event handling, and an inlined function taking an array costs them at
+    every call too.  A view without an owner makes them no-ops.  The caller keeps
+    ``arr`` alive past the last use of the view (:func:`_keep_alive`)."""
+    return carray(_data_pointer(arr), arr.size)
+
+
+@njit(cache=True)
+def _keep_alive(a, b, c):
+    """A use of the owners of :func:`_unowned` views, after the last use of the views."""
+    return a.size + b.size + c.size
+
+
+@njit(cache=True, inline="always")
+def _screen(model, mode, x0, x1, y0, y1, k0, k1, e0, e1, p):
+    """Cheap, branch-free superset of the scalar kernel's candidate tests
+    (:func:`_exact_candidate`) over every surface, capsize included.
+
+    The surfaces are those :func:`_screen_valid` checks: with ``g = c0 x0 + c1 x1
+    + c2`` and a coefficient that is exactly zero, the zero term is +-0 for finite
+    states and then changes no value and no comparison with 0, so each test below
+    is the kernel's own test on the same numbers, written without the zero terms;
+    for a non-finite state the kernel's tests are all false.  The slope tests use
+    the sign of c . k instead of (c . k) H (H > 0), and "d0 < 0 < d1 on a surface"
+    (an interior minimum of g, a grazing candidate) is widened to "the sign of the
+    surface speed changes" on the barrier and capsize surfaces (minimum of q,
+    maximum of q: one test for both).  States of idle lanes are NaN: every test is
+    false."""
+    qcap = p[P_QCAP]
+    if model == M.RK:
+        # g = q - q_i (barrier), q_cap - q (capsize); q = x0, q' = x1 = k0
+        return ((y0 < p[P_QI]) | (x0 <= p[P_QI]) | (y0 > qcap) | (x0 >= qcap)
+                | ((k0 < 0.0) ^ (e0 < 0.0)))
+    s = sign_of(mode, 0)
+    # g = sigma x0 (barrier), (q_cap - q_i) - sigma x0 (capsize)
+    c2 = qcap - p[P_QI]
+    a0 = s * x0
+    a1 = s * y0
+    f = ((a1 < 0.0) | (a0 <= 0.0) | (a1 > c2) | (a0 >= c2)
+         | ((s * k0 < 0.0) ^ (s * e0 < 0.0)))
+    if model == M.MODEL2:
+        # g = sgn(v) v (turning point) when K != 0, else the constant 1
+        sv = sign_of(mode, 1)
+        f |= (p[P_K] != 0.0) & ((sv * y1 < 0.0) | (sv * x1 <= 0.0)
+                                | ((sv * k1 < 0.0) & (sv * e1 > 0.0)))
+    return f
+
+
+@njit(cache=True)
+def _screened_surface(model, mode, k, ns, p):
+    """The coefficients (c0, c1, c2) of surface k (k = ns: capsize) that
+    :func:`_screen` is written for."""
+    s = sign_of(mode, 0)
+    if model == M.RK:
+        if k == 0:
+            return 1.0, 0.0, -p[P_QI]
+        return -1.0, 0.0, p[P_QCAP]
+    if k == ns:
+        return -s, 0.0, p[P_QCAP] - p[P_QI]
+    if k == 0:
+        return s, 0.0, 0.0
+    if p[P_K] != 0.0:  # model2's turning point
+        return 0.0, sign_of(mode, 1), 0.0
+    return 0.0, 0.0, 1.0
+
+
+@njit(cache=True)
+def _screen_valid(model, p):
+    """Whether the model's switching surfaces are, in every mode, those
+    :func:`_screen` is written for.  If not (a model was changed), the lane kernel
+    puts every lane through the exact test at every step: slower, still exact."""
+    ns = M.n_surfaces(model)
+    if ns != (2 if model == M.MODEL2 else 1):
+        return False
+    for mode in range(4):
+        for k in range(ns + 1):
+            c = _surface_coeffs(model, mode, k, ns, p)
+            w = _screened_surface(model, mode, k, ns, p)
+            if c[0] != w[0] or c[1] != w[1] or c[2] != w[2]:
+                return False
+    return True
+
+
+@njit(cache=True, inline="always")
+def _maybe_candidate(model, mode, ns, x0, x1, y0, y1, k0, k1, e0, e1, H, p):
+    """False only if :func:`_exact_candidate` is false for every surface; cheap.
+
+    It is the exact test with the cubic Hermite minimum replaced by a bound: with
+    d0 < 0 < d1 the Hermite basis gives g(t) >= min(g0, g1) - (4/27)(|d0| + |d1|)
+    on [0, 1], and the rounding error of evaluating the cubic in
+    :func:`roll.integrate._hermite_extremum` is below 1e-13 (|g0| + |g1| + |d0| +
+    |d1|), so where min(g0, g1) > (|d0| + |d1|) / 4 + 1e-12 (|g0| + |g1|) the
+    computed minimum is positive and the exact test is false.  This rejects the
+    turning points of q far from both surfaces (screened, as the screen only
+    looks at signs) without the Hermite root solve."""
+    for k in range(ns + 1):
+        c0, c1, c2 = _surface_coeffs(model, mode, k, ns, p)
+        g0 = c0 * x0 + c1 * x1 + c2
+        g1 = c0 * y0 + c1 * y1 + c2
+        d0 = (c0 * k0 + c1 * k1) * H
+        d1 = (c0 * e0 + c1 * e1) * H
+        if (g0 <= 0.0 and d0 < 0.0 and k < ns) or g1 < 0.0:
+            return True
+        if d0 < 0.0 and d1 > 0.0 and g0 > 0.0:
+            if not (min(g0, g1) > 0.25 * (d1 - d0) + 1e-12 * (g0 + abs(g1))):
+                return True
+    return False
 
 
 @njit(cache=True)
@@ -52,104 +209,138 @@ def _exact_candidate(model, mode, k, ns, x0, x1, y0, y1, k0, k1, e0, e1, H, p):
     return False
 
 
-@njit(cache=True)
-def _fast_step(model, p, L, H, s2, s3, mode, X0, X1, K0, K1, Y0, Y1, E0, E1, flag):
-    """RK4 over all lanes plus the event screen.  The model is dispatched here,
-    outside the lane loop, with a constant id per branch, so that each inlined
-    loop is branch-free and LLVM vectorises it."""
-    if model == M.MODEL2:
-        _fast_loop(M.MODEL2, p, L, H, s2, s3, mode, X0, X1, K0, K1, Y0, Y1, E0, E1, flag)
-    elif model == M.RK:
-        _fast_loop(M.RK, p, L, H, s2, s3, mode, X0, X1, K0, K1, Y0, Y1, E0, E1, flag)
-    else:
-        _fast_loop(M.ELASTIC, p, L, H, s2, s3, mode, X0, X1, K0, K1, Y0, Y1, E0, E1, flag)
+@njit(cache=True, inline="always")
+def _chunk_loop(model, p, S, b, src, dst, H, s2, s3):
+    """RK4 over the W lanes of the chunk at offset b, from buffer src to buffer dst,
+    plus the event screen; returns the flagged lanes as a bit mask."""
+    nf = 0
+    for j in range(W):
+        m = int(S[b + FLD_MODE * W + j])
+        x0 = S[b + src * W + j]
+        x1 = S[b + (src + 1) * W + j]
+        k0 = S[b + (src + 2) * W + j]
+        k1 = S[b + (src + 3) * W + j]
+        y0, y1 = _rk4(model, m, x0, x1, H, k0, k1, s2, s3, p)
+        e0, e1 = M.rhs(model, m, y0, y1, s3, p)
+        S[b + dst * W + j] = y0
+        S[b + (dst + 1) * W + j] = y1
+        S[b + (dst + 2) * W + j] = e0
+        S[b + (dst + 3) * W + j] = e1
+        f = _screen(model, m, x0, x1, y0, y1, k0, k1, e0, e1, p)
+        nf |= (1 << j) if f else 0
+    return nf
 
 
 @njit(cache=True, inline="always")
-def _fast_loop(model, p, L, H, s2, s3, mode, X0, X1, K0, K1, Y0, Y1, E0, E1, flag):
-    ns = M.n_surfaces(model)
-    k_mid = 1 if ns == 2 else 0
-    for l in range(L):
-        m = mode[l]
-        x0 = X0[l]
-        x1 = X1[l]
-        k0 = K0[l]
-        k1 = K1[l]
-        y0, y1 = _rk4(model, m, x0, x1, H, k0, k1, s2, s3, p)
-        e0, e1 = M.rhs(model, m, y0, y1, s3, p)
-        Y0[l] = y0
-        Y1[l] = y1
-        E0[l] = e0
-        E1[l] = e1
-        f = _screen(model, m, 0, ns, x0, x1, y0, y1, k0, k1, e0, e1, H, p)
-        f |= _screen(model, m, k_mid, ns, x0, x1, y0, y1, k0, k1, e0, e1, H, p)
-        f |= _screen(model, m, ns, ns, x0, x1, y0, y1, k0, k1, e0, e1, H, p)
-        flag[l] = f
+def _chunk_step(model, p, S, b, par, H, s2, s3):
+    """One grid step of a chunk; the model is dispatched here, outside the lane
+    loop, with a constant id (and constant buffer offsets) per branch, so that each
+    inlined loop is branch-free and LLVM vectorises it."""
+    if model == M.MODEL2:
+        if par == 0:
+            return _chunk_loop(M.MODEL2, p, S, b, BUF_A, BUF_B, H, s2, s3)
+        return _chunk_loop(M.MODEL2, p, S, b, BUF_B, BUF_A, H, s2, s3)
+    if model == M.RK:
+        if par == 0:
+            return _chunk_loop(M.RK, p, S, b, BUF_A, BUF_B, H, s2, s3)
+        return _chunk_loop(M.RK, p, S, b, BUF_B, BUF_A, H, s2, s3)
+    if par == 0:
+        return _chunk_loop(M.ELASTIC, p, S, b, BUF_A, BUF_B, H, s2, s3)
+    return _chunk_loop(M.ELASTIC, p, S, b, BUF_B, BUF_A, H, s2, s3)
+
+
+@njit(cache=True, inline="always")
+def _at(l, fld):
+    """Index in S of field fld of lane l."""
+    return (l // W) * CHUNK + fld * W + l % W
+
+
+@njit(cache=True, inline="always")
+def _park(S, l, cur):
+    """Give lane l a NaN state (idle or finished: never flagged)."""
+    for f in range(4):
+        S[_at(l, cur + f)] = np.nan
+    S[_at(l, FLD_MODE)] = 0.0
+
+
+@njit(cache=True, inline="always")
+def _move_lane(S, cur, src, dst, ist, fst, lane_traj, lane_n0, lane_imp0, special):
+    for f in range(4):
+        S[_at(dst, cur + f)] = S[_at(src, cur + f)]
+    S[_at(dst, FLD_MODE)] = S[_at(src, FLD_MODE)]
+    for c in range(6):
+        ist[dst, c] = ist[src, c]
+        fst[dst, c] = fst[src, c]
+    lane_traj[dst] = lane_traj[src]
+    lane_n0[dst] = lane_n0[src]
+    lane_imp0[dst] = lane_imp0[src]
+    special[dst] = special[src]
+    lane_traj[src] = -1
+    special[src] = True
+    _park(S, src, cur)
 
 
 @njit(cache=True)
-def _sync_in(l, mode, X0, X1, K0, K1, ist, fst):
-    ist[l, I_MODE] = mode[l]
-    fst[l, F_X0] = X0[l]
-    fst[l, F_X1] = X1[l]
-    fst[l, F_K0] = K0[l]
-    fst[l, F_K1] = K1[l]
+def _run_block(model, p, q0s, dq0s, order, start, stop, stride, n_steps, N, table,
+               max_events, keep, L, status, tau_end, n_imp, n_stick, final, strobe_keep,
+               imp_window):
+    """Integrate trajectories order[start:stop:stride] in L lockstep lanes (one thread).
 
-
-@njit(cache=True)
-def _sync_out(l, mode, X0, X1, K0, K1, ist, fst):
-    mode[l] = ist[l, I_MODE]
-    X0[l] = fst[l, F_X0]
-    X1[l] = fst[l, F_X1]
-    K0[l] = fst[l, F_K0]
-    K1[l] = fst[l, F_K1]
-
-
-@njit(cache=True)
-def _run_block(model, p, q0s, dq0s, order, start, stop, n_steps, N, table, max_events,
-               keep, L, status, tau_end, n_imp, n_stick, final, strobe_keep, imp_window):
-    """Integrate trajectories order[start:stop] in L lockstep lanes (one thread).
-
-    The lane state lives in structure-of-arrays form (mode, X, K = first RK stage);
-    ``ist``/``fst`` rows are synchronised only around slow-path steps."""
+    The lane state lives in ``S`` (see the module docstring); ``ist``/``fst`` rows
+    hold the rest of a lane's scalar-kernel state and are synchronised with ``S``
+    only around slow-path steps and at period boundaries."""
+    _prefer_wide_vectors()
     H = 2.0 * np.pi / p[P_NU] / N
     ns = M.n_surfaces(model)
     n_periods = n_steps // N
-    ist = np.zeros((L, 6), np.int64)
-    fst = np.zeros((L, 6))
-    lane_traj = np.full(L, -1, np.int64)
-    lane_n = np.zeros(L, np.int64)
-    lane_imp0 = np.zeros(L, np.int64)  # impacts before the kept window (-1: not reached)
+    nch = (L + W - 1) // W
+    Lp = nch * W
+    S_owner = np.zeros(nch * CHUNK)
+    S = _unowned(S_owner)  # inlined steps take S as an argument: no counting
+    ist = np.zeros((Lp + 1, 6), np.int64)
+    fst = np.zeros((Lp + 1, 6))
+    lane_traj = np.full(Lp, -1, np.int64)
+    lane_n0 = np.zeros(Lp, np.int64)  # block step at which the lane's trajectory began
+    lane_imp0 = np.zeros(Lp, np.int64)  # impacts before the kept window (-1: not reached)
+    special = np.ones(Lp, np.bool_)  # stuck, ended or idle: never the fast result
+    n_stuck = np.zeros(nch, np.int64)  # stuck live lanes per chunk: always slow
+    for l in range(Lp):
+        _park(S, l, BUF_A)
+        _park(S, l, BUF_B)
     k_window = n_periods + 1 - keep if keep > 1 else n_periods + 1
-    mode = np.zeros(L, np.int64)
-    X0 = np.zeros(L)
-    X1 = np.zeros(L)
-    K0 = np.zeros(L)
-    K1 = np.zeros(L)
-    Y0 = np.zeros(L)
-    Y1 = np.zeros(L)
-    E0 = np.zeros(L)
-    E1 = np.zeros(L)
-    flag = np.zeros(L, np.bool_)
-    special = np.zeros(L, np.bool_)  # stuck, ended or idle: always take the slow path
-    none = np.empty(0)
+    force = not _screen_valid(model, p)  # exact test for every lane at every step
+    # owner-less views (no reference counting in calls): the rows of ist/fst, a
+    # scratch row for the slow path (row Lp), an empty array and the sine table
+    ist_v = _unowned(ist)
+    fst_v = _unowned(fst)
+    ist1 = ist_v[6 * Lp:6 * Lp + 6]
+    fst1 = fst_v[6 * Lp:6 * Lp + 6]
+    none = fst_v[:0]
+    tbl = _unowned(table)
     nxt = start
     n_active = 0
+    n_live_ch = nch  # chunks holding live lanes
+    nb = 0  # block step count
+    par = 0  # buffer holding the current state: 0 -> BUF_A, 1 -> BUF_B
     m = 0  # shared phase: step index modulo N
     while True:
         if m == 0:
-            for l in range(L):
+            cur = BUF_A if par == 0 else BUF_B
+            for l in range(Lp):
                 i = lane_traj[l]
+                ln = nb - lane_n0[l]
                 if i < 0:
                     pass
-                elif ist[l, I_STATUS] != STATUS_OK or lane_n[l] == n_steps:
+                elif ist[l, I_STATUS] != STATUS_OK or ln == n_steps:
                     # retire: write the outcome
                     ok = ist[l, I_STATUS] == STATUS_OK
+                    md = int(S[_at(l, FLD_MODE)])
+                    x0 = S[_at(l, cur)]
+                    x1 = S[_at(l, cur + 1)]
                     if ok and keep > 0:
-                        qs, dqs = M.to_physical(model, mode[l], X0[l], X1[l], p)
+                        qs, dqs = M.to_physical(model, md, x0, x1, p)
                         strobe_keep[i, keep - 1, 0] = qs
                         strobe_keep[i, keep - 1, 1] = dqs
-                    _sync_in(l, mode, X0, X1, K0, K1, ist, fst)
                     status[i] = ist[l, I_STATUS]
                     tau_end[i] = n_steps * H if ok else fst[l, F_TEND]
                     n_imp[i] = ist[l, I_NIMP]
@@ -157,84 +348,149 @@ def _run_block(model, p, q0s, dq0s, order, start, stop, n_steps, N, table, max_e
                     if keep > 1 and lane_imp0[l] >= 0:
                         imp_window[i] = ist[l, I_NIMP] - lane_imp0[l]
                     if ok:
-                        qf, dqf = M.to_physical(model, mode[l], X0[l], X1[l], p)
+                        qf, dqf = M.to_physical(model, md, x0, x1, p)
                         final[i, 0] = qf
                         final[i, 1] = dqf
+                    if ist[l, I_STUCK] != 0 and ok:
+                        n_stuck[l // W] -= 1
                     lane_traj[l] = -1
                     special[l] = True
+                    _park(S, l, cur)
                     n_active -= 1
-                elif lane_n[l] > 0:
-                    kk = lane_n[l] // N
+                elif ln > 0:
+                    kk = ln // N
                     if kk == k_window:
                         lane_imp0[l] = ist[l, I_NIMP]
                     k = keep - 1 - (n_periods - kk)
                     if k >= 0:
-                        qs, dqs = M.to_physical(model, mode[l], X0[l], X1[l], p)
+                        qs, dqs = M.to_physical(model, int(S[_at(l, FLD_MODE)]),
+                                                S[_at(l, cur)], S[_at(l, cur + 1)], p)
                         strobe_keep[i, k, 0] = qs
                         strobe_keep[i, k, 1] = dqs
-                if lane_traj[l] < 0 and nxt < stop:
+                if lane_traj[l] < 0 and l < L and nxt < stop:
                     # refill at the period boundary, where the forcing phase is zero
                     i = order[nxt]
-                    nxt += 1
+                    nxt += stride
                     m0, a0, a1 = initial_state(model, q0s[i], dq0s[i], p)
-                    init_state(model, p, m0, a0, a1, table, ist[l], fst[l])
-                    _sync_out(l, mode, X0, X1, K0, K1, ist, fst)
+                    init_state(model, p, m0, a0, a1, tbl, ist_v[6 * l:6 * l + 6],
+                               fst_v[6 * l:6 * l + 6])
+                    S[_at(l, FLD_MODE)] = ist[l, I_MODE]
+                    S[_at(l, cur)] = fst[l, F_X0]
+                    S[_at(l, cur + 1)] = fst[l, F_X1]
+                    S[_at(l, cur + 2)] = fst[l, F_K0]
+                    S[_at(l, cur + 3)] = fst[l, F_K1]
                     lane_traj[l] = i
-                    lane_n[l] = 0
+                    lane_n0[l] = nb
                     lane_imp0[l] = 0 if k_window == 0 else -1
                     special[l] = ist[l, I_STUCK] != 0
+                    if special[l]:
+                        n_stuck[l // W] += 1
                     n_active += 1
                     k = keep - 1 - n_periods
                     if k >= 0:
-                        qs, dqs = M.to_physical(model, mode[l], X0[l], X1[l], p)
+                        qs, dqs = M.to_physical(model, ist[l, I_MODE], fst[l, F_X0],
+                                                fst[l, F_X1], p)
                         strobe_keep[i, k, 0] = qs
                         strobe_keep[i, k, 1] = dqs
             if n_active == 0:
                 break
+            if nxt >= stop:
+                # no more refills: pack the live lanes into the first chunks
+                lo = 0
+                hi = Lp - 1
+                while True:
+                    while lo < hi and lane_traj[lo] >= 0:
+                        lo += 1
+                    while hi > lo and lane_traj[hi] < 0:
+                        hi -= 1
+                    if lo >= hi:
+                        break
+                    if ist[hi, I_STUCK] != 0 and ist[hi, I_STATUS] == STATUS_OK:
+                        n_stuck[hi // W] -= 1
+                        n_stuck[lo // W] += 1
+                    _move_lane(S, cur, hi, lo, ist, fst, lane_traj, lane_n0, lane_imp0,
+                               special)
+                n_live_ch = (n_active + W - 1) // W
         s2 = table[2 * m + 1]
         s3 = table[(2 * m + 2) % (2 * N)]
-        _fast_step(model, p, L, H, s2, s3, mode, X0, X1, K0, K1, Y0, Y1, E0, E1, flag)
-        for l in range(L):
-            if not (flag[l] or special[l]):
-                continue
-            if lane_traj[l] < 0 or ist[l, I_STATUS] != STATUS_OK:
-                continue
-            slow = ist[l, I_STUCK] != 0
-            if not slow:
-                md = mode[l]
-                for k in range(ns + 1):
-                    if _exact_candidate(model, md, k, ns, X0[l], X1[l], Y0[l], Y1[l],
-                                        K0[l], K1[l], E0[l], E1[l], H, p):
-                        slow = True
-                        break
-            if slow:
-                _sync_in(l, mode, X0, X1, K0, K1, ist, fst)
-                _advance_step(model, p, lane_n[l], N, table, ist[l], fst[l], none, none, none,
-                              max_events)
-                mode[l] = ist[l, I_MODE]
-                Y0[l] = fst[l, F_X0]
-                Y1[l] = fst[l, F_X1]
-                E0[l] = fst[l, F_K0]
-                E1[l] = fst[l, F_K1]
-                special[l] = ist[l, I_STUCK] != 0 or ist[l, I_STATUS] != STATUS_OK
-        X0, Y0 = Y0, X0
-        X1, Y1 = Y1, X1
-        K0, E0 = E0, K0
-        K1, E1 = E1, K1
-        for l in range(L):
-            lane_n[l] += 1
+        cur = BUF_A if par == 0 else BUF_B
+        nxt_buf = BUF_B if par == 0 else BUF_A
+        for c in range(n_live_ch):
+            b = c * CHUNK
+            mask = _chunk_step(model, p, S, b, par, H, s2, s3)
+            if n_stuck[c] > 0 or force:
+                mask = (1 << W) - 1  # stuck lanes take the slow path at every step
+            while mask != 0:
+                j = trailing_zeros(mask)
+                mask &= mask - 1
+                l = c * W + j
+                if special[l]:
+                    if lane_traj[l] < 0 or ist[l, I_STATUS] != STATUS_OK:
+                        continue
+                    slow = True
+                else:
+                    slow = False
+                    md = int(S[b + FLD_MODE * W + j])
+                    x0 = S[b + cur * W + j]
+                    x1 = S[b + (cur + 1) * W + j]
+                    k0 = S[b + (cur + 2) * W + j]
+                    k1 = S[b + (cur + 3) * W + j]
+                    y0 = S[b + nxt_buf * W + j]
+                    y1 = S[b + (nxt_buf + 1) * W + j]
+                    e0 = S[b + (nxt_buf + 2) * W + j]
+                    e1 = S[b + (nxt_buf + 3) * W + j]
+                    if not _maybe_candidate(model, md, ns, x0, x1, y0, y1, k0, k1, e0, e1,
+                                            H, p):
+                        continue
+                    for k in range(ns + 1):
+                        if _exact_candidate(model, md, k, ns, x0, x1, y0, y1, k0, k1, e0,
+                                            e1, H, p):
+                            slow = True
+                            break
+                if slow:
+                    # through the scratch row: a view of the lane's row would be one
+                    # more reference to count
+                    for c6 in range(6):
+                        ist1[c6] = ist[l, c6]
+                        fst1[c6] = fst[l, c6]
+                    was_stuck = ist1[I_STUCK] != 0
+                    ist1[I_MODE] = int(S[b + FLD_MODE * W + j])
+                    fst1[F_X0] = S[b + cur * W + j]
+                    fst1[F_X1] = S[b + (cur + 1) * W + j]
+                    fst1[F_K0] = S[b + (cur + 2) * W + j]
+                    fst1[F_K1] = S[b + (cur + 3) * W + j]
+                    _advance_step(model, p, nb - lane_n0[l], N, tbl, ist1, fst1, none,
+                                  none, none, max_events)
+                    for c6 in range(6):
+                        ist[l, c6] = ist1[c6]
+                        fst[l, c6] = fst1[c6]
+                    S[b + FLD_MODE * W + j] = ist1[I_MODE]
+                    S[b + nxt_buf * W + j] = fst1[F_X0]
+                    S[b + (nxt_buf + 1) * W + j] = fst1[F_X1]
+                    S[b + (nxt_buf + 2) * W + j] = fst1[F_K0]
+                    S[b + (nxt_buf + 3) * W + j] = fst1[F_K1]
+                    ok = ist1[I_STATUS] == STATUS_OK
+                    stuck = ist1[I_STUCK] != 0 and ok
+                    n_stuck[c] += (1 if stuck else 0) - (1 if was_stuck else 0)
+                    special[l] = stuck or not ok
+                    if not ok:
+                        _park(S, l, nxt_buf)
+        par ^= 1
+        nb += 1
         m = m + 1
         if m == N:
             m = 0
+    _keep_alive(S_owner, ist, fst)  # the owners of the views, up to here
 
 
 @njit(parallel=True, cache=True)
 def lanes_kernel(model, p, q0s, dq0s, order, n_steps, N, table, max_events, keep, L,
                  n_blocks, status, tau_end, n_imp, n_stick, final, strobe_keep, imp_window):
-    """Split ``order`` into ``n_blocks`` contiguous chunks, one lane block each."""
+    """Deal ``order`` round-robin into ``n_blocks`` blocks (which balances blocks
+    whose trajectories differ in length, e.g. where capsizes cluster on the grid),
+    one lane block each."""
     n = order.shape[0]
     for b in prange(n_blocks):
-        start = (n * b) // n_blocks
-        stop = (n * (b + 1)) // n_blocks
-        _run_block(model, p, q0s, dq0s, order, start, stop, n_steps, N, table, max_events,
-                   keep, L, status, tau_end, n_imp, n_stick, final, strobe_keep, imp_window)
+        _run_block(model, p, q0s, dq0s, order, np.int64(b), n, np.int64(n_blocks), n_steps,
+                   N, table, max_events, keep, L, status, tau_end, n_imp, n_stick, final,
+                   strobe_keep, imp_window)
