@@ -68,3 +68,21 @@ def test_compare_tolerates_only_what_is_stated():
     with pytest.raises(AssertionError, match="basin"):
         compare(flipped, ref)
     compare(flipped, ref, {"variables": {"basin": {"max_mismatch_fraction": 0.01}}})
+
+
+def test_compare_treats_nan_coordinates_as_equal_and_still_sees_changes():
+    """A NaN coordinate value (e.g. `barrier` of an experiment response without a
+    barrier) equals itself; a changed or missing coordinate is reported."""
+    import xarray as xr
+
+    ds = xr.Dataset({"q": ("case", [0.1, 0.2])},
+                    coords={"case": [0, 1], "barrier": ("case", [np.nan, 0.2])})
+    compare(ds.copy(deep=True), ds, {"rtol": 0.0, "atol": 0.0})
+    moved = ds.assign_coords(barrier=("case", [np.nan, 0.3]))
+    with pytest.raises(AssertionError, match="coordinate barrier differs"):
+        compare(moved, ds)
+    with pytest.raises(AssertionError, match="coordinate barrier differs"):
+        compare(ds.drop_vars("barrier"), ds)
+    filled = ds.assign_coords(barrier=("case", [0.0, 0.2]))
+    with pytest.raises(AssertionError, match="coordinate barrier differs"):
+        compare(filled, ds)

@@ -34,7 +34,6 @@ import tempfile
 import time
 from pathlib import Path
 
-import numpy as np
 import pytest
 
 from conftest import ROOT, SMOKE, copy_repo, output, snakemake  # shared helpers
@@ -116,23 +115,6 @@ def _job_counts(text: str) -> dict[str, int]:
     return counts
 
 
-def _compare_exact(actual, expected) -> None:
-    """:func:`roll.golden.compare` at zero tolerance.
-
-    Workaround: ``compare`` checks coordinates with ``np.array_equal``, for which a
-    NaN coordinate value (``barrier`` of the experiment responses, ``z0``/``dz0`` of
-    the regime claims) differs even from itself; such coordinates are checked here
-    with NaN == NaN and left out of ``compare``."""
-    nan_coords = [c for c in expected.coords
-                  if np.issubdtype(expected[c].dtype, np.floating)
-                  and np.isnan(expected[c].values).any()]
-    for c in nan_coords:
-        if c not in actual.coords or not np.array_equal(actual[c].values, expected[c].values,
-                                                        equal_nan=True):
-            raise AssertionError(f"coordinate {c} differs")
-    compare(actual.drop_vars(nan_coords), expected.drop_vars(nan_coords), EXACT)
-
-
 def _netcdfs(repo: Path) -> set[Path]:
     return {p.relative_to(repo) for p in (repo / "results").rglob("*.nc")}
 
@@ -194,7 +176,7 @@ def test_smoke_workflow_through_slurm_matches_local_run(slurm_cluster, monkeypat
     problems = []
     for name in sorted(names):
         try:
-            _compare_exact(read_netcdf(work / name), read_netcdf(local / name))
+            compare(read_netcdf(work / name), read_netcdf(local / name), EXACT)
         except AssertionError as exc:
             problems.append(f"{name}: {exc}")
     assert not problems, "\n".join(problems)

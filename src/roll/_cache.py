@@ -15,6 +15,7 @@ from __future__ import annotations
 import hashlib
 import os
 import re
+import sys
 from pathlib import Path
 
 PACKAGE_DIR = Path(__file__).resolve().parent
@@ -49,10 +50,10 @@ def configure_numba_cache() -> str:
     os.environ["ROLL_NUMBA_CACHE_BASE"] = base
     cache_dir = str(Path(base) / source_hash())
     os.environ["NUMBA_CACHE_DIR"] = cache_dir
-    try:  # numba may already be imported by the caller: update its live config too
-        import numba.core.config as ncfg
-
+    # numba reads NUMBA_CACHE_DIR when it is first imported; if the caller imported it
+    # already, update its live config too.  (Not importing numba here keeps it out of
+    # the jobs that never compile - figures, tables - which saves ~0.3 s of start-up.)
+    ncfg = sys.modules.get("numba.core.config")
+    if ncfg is not None:
         ncfg.CACHE_DIR = cache_dir
-    except Exception:  # pragma: no cover - numba missing is reported on first use
-        pass
     return cache_dir

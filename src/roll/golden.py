@@ -36,9 +36,16 @@ def _attrs(attrs: Mapping) -> dict:
     return {k: v for k, v in attrs.items() if k not in PROVENANCE_KEYS}
 
 
+def _same_values(a, b) -> bool:
+    """Exact equality of two arrays; NaN equals NaN (floating arrays only)."""
+    a, b = np.asarray(a), np.asarray(b)
+    nan_aware = np.issubdtype(a.dtype, np.floating) and np.issubdtype(b.dtype, np.floating)
+    return np.array_equal(a, b, equal_nan=nan_aware)
+
+
 def _same_attr(a, b) -> bool:
     if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
-        return np.array_equal(np.asarray(a), np.asarray(b))
+        return _same_values(a, b)
     if isinstance(a, float) and isinstance(b, float) and np.isnan(a) and np.isnan(b):
         return True
     return a == b
@@ -60,7 +67,8 @@ def compare(actual: xr.Dataset, expected: xr.Dataset, spec: Mapping | None = Non
     if problems:
         raise AssertionError("; ".join(problems))
     for name in expected.coords:
-        if not np.array_equal(actual[name].values, expected[name].values):
+        if name not in actual.coords or not _same_values(actual[name].values,
+                                                         expected[name].values):
             problems.append(f"coordinate {name} differs")
     ga, ge = _attrs(actual.attrs), _attrs(expected.attrs)
     for key in sorted(set(ga) | set(ge)):

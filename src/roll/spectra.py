@@ -11,8 +11,6 @@ this module only adds windowing, detrending and amplitude normalisation.
 from __future__ import annotations
 
 import numpy as np
-import pywt
-import scipy.signal
 
 __all__ = ["amplitude_spectrum", "morlet_scalogram"]
 
@@ -56,6 +54,8 @@ def amplitude_spectrum(x, dt: float, window: str | None = "hann",
         so ``A sin(w t)`` sampled over an integer number of periods gives a peak
         of height ``A`` at ``omega = w``.
     """
+    import scipy.signal  # here, not at module level: it costs ~0.6 s of start-up
+
     x = _as_series(x, dt)
     n = x.size
     if detrend is True:
@@ -95,6 +95,8 @@ def morlet_scalogram(x, dt: float, scales=np.arange(1, 129), wavelet: str = "mor
         Angular frequency of each scale (rad per unit time, shape
         ``(len(scales),)``) and ``|coefficients|`` of shape ``(len(scales), N)``.
     """
+    import pywt  # imported on use, like scipy.signal above
+
     x = _as_series(x, dt)
     scales = np.asarray(scales, dtype=float)
     coefs, freqs = pywt.cwt(x, scales, wavelet, sampling_period=dt, method=method)
