@@ -32,6 +32,7 @@ basins:
   periods: 100      # safe = not capsized after this many forcing periods
   window: 64        # trailing stroboscopic samples for the attractor labels
   max_attractors: 16
+  threads: 1        # numba threads per job; jobs run side by side (-j2: two at once)
   sf:               # S_f(a) curves, Figs. 3.23, 4.24, 4.27, 4.30
     n: 51
     periods: 100

@@ -95,6 +95,19 @@ def test_smoke_and_paper_cover_every_figure():
     assert set(config_figures("paper.yaml")) == figures
 
 
+def test_slurm_profile_asks_for_as_many_cpus_as_threads():
+    """The SLURM plugin submits --cpus-per-task = the job's threads unless a
+    cpus_per_task resource is set, which then wins; so the profile must set none
+    (or the same number as set-threads), or a multi-threaded job would get fewer
+    CPUs than the numba threads it starts."""
+    prof = yaml.safe_load((ROOT / "workflow/profiles/slurm/config.yaml").read_text())
+    assert "cpus_per_task" not in prof.get("default-resources", {})
+    threads = prof.get("set-threads", {})
+    for rule, res in prof.get("set-resources", {}).items():
+        if "cpus_per_task" in res:
+            assert res["cpus_per_task"] == threads.get(rule), rule
+
+
 def test_workflow_profile_is_valid(repo):
     res = snakemake(repo, "--workflow-profile", "workflow/profiles/default", "-n")
     assert res.returncode == 0, output(res)
@@ -118,6 +131,7 @@ BAD_CONFIGS = [
     ("figures: {fig3_05: {panels: [{a: -0.1}]}}", "figures.fig3_05.panels[0].a", "minimum of 0"),
     ("figures: {fig3_05: {panels: [{a: 0.1, z0: 1.5}]}}", "figures.fig3_05.panels[0]", "z0"),
     ("figures: {fig3_02: {n: 2}}", "figures.fig3_02.n", "minimum of 3"),
+    ("basins: {threads: 0}", "basins.threads", "minimum of 1"),
     ("figures: {fig3_02: {kind: histogram}}", "figures.fig3_02.kind", "histogram"),
     ("figures: {fig9_99: {kind: potential, thesis: '9.99'}}", "figures.fig9_99", "caption"),
 ]

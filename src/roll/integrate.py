@@ -181,6 +181,21 @@ def _surface_coeffs(model, mode, k, ns, p):
     return -a0, -a1, p[P_QCAP] - a2
 
 
+@njit(cache=True, inline="always")
+def _surface_values(model, mode, k, ns, x0, x1, y0, y1, k0, k1, e0, e1, H, p):
+    """Surface k over a step of length H from (x0, x1) with slope (k0, k1) to
+    (y0, y1) with slope (e0, e1): its coefficients (c0, c1, c2), values g0, g1
+    and scaled slopes d0, d1 at both ends (g = c0 x0 + c1 x1 + c2 > 0 inside).
+    The one place these are evaluated: the scalar kernel and the lane kernel's
+    screens must see the same numbers."""
+    c0, c1, c2 = _surface_coeffs(model, mode, k, ns, p)
+    g0 = c0 * x0 + c1 * x1 + c2
+    g1 = c0 * y0 + c1 * y1 + c2
+    d0 = (c0 * k0 + c1 * k1) * H
+    d1 = (c0 * e0 + c1 * e1) * H
+    return c0, c1, c2, g0, g1, d0, d1
+
+
 # integer and float per-trajectory state vectors used by _advance_step
 I_MODE, I_STUCK, I_NIMP, I_NSTICK, I_NEV, I_STATUS = range(6)
 F_X0, F_X1, F_K0, F_K1, F_STUCKT, F_TEND = range(6)
@@ -276,11 +291,8 @@ def _advance_step(model, p, n, N, table, ist, fst, imp_t, imp_pre, imp_post, max
         best_k = -1
         best_t = H
         for k in range(ns + 1):
-            c0, c1, c2 = _surface_coeffs(model, mode, k, ns, p)
-            g0 = c0 * x0 + c1 * x1 + c2
-            g1 = c0 * y0 + c1 * y1 + c2
-            d0 = (c0 * k10 + c1 * k11) * H
-            d1 = (c0 * e0 + c1 * e1) * H
+            c0, c1, c2, g0, g1, d0, d1 = _surface_values(model, mode, k, ns, x0, x1, y0, y1,
+                                                         k10, k11, e0, e1, H, p)
             lo = 0.0
             glo = g0
             hi = -1.0

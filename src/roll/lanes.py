@@ -40,8 +40,8 @@ from numba.extending import intrinsic
 from roll import models as M
 from roll.integrate import (
     F_K0, F_K1, F_TEND, F_X0, F_X1, I_MODE, I_NIMP, I_NSTICK, I_STATUS, I_STUCK,
-    STATUS_OK, _advance_step, _hermite_extremum, _rk4, _surface_coeffs, init_state,
-    initial_state,
+    STATUS_OK, _advance_step, _hermite_extremum, _rk4, _surface_coeffs, _surface_values,
+    init_state, initial_state,
 )
 from roll.models.common import sign_of
 from roll.params import P_K, P_NU, P_QCAP, P_QI
@@ -180,11 +180,8 @@ def _maybe_candidate(model, mode, ns, x0, x1, y0, y1, k0, k1, e0, e1, H, p):
     turning points of q far from both surfaces (screened, as the screen only
     looks at signs) without the Hermite root solve."""
     for k in range(ns + 1):
-        c0, c1, c2 = _surface_coeffs(model, mode, k, ns, p)
-        g0 = c0 * x0 + c1 * x1 + c2
-        g1 = c0 * y0 + c1 * y1 + c2
-        d0 = (c0 * k0 + c1 * k1) * H
-        d1 = (c0 * e0 + c1 * e1) * H
+        _, _, _, g0, g1, d0, d1 = _surface_values(model, mode, k, ns, x0, x1, y0, y1,
+                                                  k0, k1, e0, e1, H, p)
         if (g0 <= 0.0 and d0 < 0.0 and k < ns) or g1 < 0.0:
             return True
         if d0 < 0.0 and d1 > 0.0 and g0 > 0.0:
@@ -196,11 +193,8 @@ def _maybe_candidate(model, mode, ns, x0, x1, y0, y1, k0, k1, e0, e1, H, p):
 @njit(cache=True)
 def _exact_candidate(model, mode, k, ns, x0, x1, y0, y1, k0, k1, e0, e1, H, p):
     """The scalar kernel's own test for a crossing candidate on surface k."""
-    c0, c1, c2 = _surface_coeffs(model, mode, k, ns, p)
-    g0 = c0 * x0 + c1 * x1 + c2
-    g1 = c0 * y0 + c1 * y1 + c2
-    d0 = (c0 * k0 + c1 * k1) * H
-    d1 = (c0 * e0 + c1 * e1) * H
+    _, _, _, g0, g1, d0, d1 = _surface_values(model, mode, k, ns, x0, x1, y0, y1,
+                                              k0, k1, e0, e1, H, p)
     if (g0 <= 0.0 and d0 < 0.0 and k < ns) or g1 < 0.0:
         return True
     if d0 < 0.0 and d1 > 0.0 and g0 > 0.0:

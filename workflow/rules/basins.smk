@@ -20,7 +20,7 @@ rule basin_sweep:
         "results/logs/basins/{sweep}.log",
     benchmark:
         "results/benchmarks/basins/{sweep}.tsv"
-    threads: 2
+    threads: BASINS["threads"]
     resources:
         mem_mb=1000,
     wildcard_constraints:
@@ -46,7 +46,7 @@ rule sf_chunk:
         "results/logs/sf/{sweep}_c{i}.log",
     benchmark:
         "results/benchmarks/sf/{sweep}_c{i}.tsv"
-    threads: 2
+    threads: BASINS["threads"]
     resources:
         mem_mb=1000,
     wildcard_constraints:
@@ -95,7 +95,7 @@ rule map_chunk:
         "results/logs/maps/{map}_c{i}.log",
     benchmark:
         "results/benchmarks/maps/{map}_c{i}.tsv"
-    threads: 2
+    threads: BASINS["threads"]
     resources:
         mem_mb=1000,
     wildcard_constraints:
@@ -144,7 +144,7 @@ rule convergence:
         "results/logs/convergence/{case}.log",
     benchmark:
         "results/benchmarks/convergence/{case}.tsv"
-    threads: 2
+    threads: BASINS["threads"]
     resources:
         mem_mb=1000,
     wildcard_constraints:

@@ -100,6 +100,7 @@ properties:
       periods: {description: "Forcing periods after which a point not capsized counts as safe (thesis does not state it).", type: integer, minimum: 1, maximum: 100000, default: 100}
       window: {description: "Trailing stroboscopic samples used to label attractors (>= 2).", type: integer, minimum: 2, maximum: 100000, default: 64}
       max_attractors: {description: "Attractors kept per basin (largest basins first).", type: integer, minimum: 1, maximum: 1000, default: 16}
+      threads: {description: "Numba threads of each basin, S_f, integrity-chart and convergence job (1 lets -j jobs run side by side: a job's single-threaded start-up then never idles a core; the SLURM profile sets 2 with set-threads).", type: integer, minimum: 1, maximum: 256, default: 1}
       sf:
         description: S_f(a) sweeps of the stability-fraction figures.
         type: object

@@ -22,12 +22,15 @@ default-resources:
     slurm_partition: ?os.environ["ROLL_SLURM_PARTITION"]
   runtime: 30          # minutes
   mem_mb: 1000
-  cpus_per_task: 1
+# No cpus_per_task here: the plugin then asks for --cpus-per-task = the job's
+# threads (rule threads, or set-threads below, or a config value such as
+# panel_search.threads), and numba's threads follow the same number; a default
+# cpus_per_task would override that for every rule and under-allocate.
 set-resources:
-  basin_sweep: {runtime: 60, mem_mb: 1000, cpus_per_task: 2}
-  sf_chunk: {runtime: 60, mem_mb: 1000, cpus_per_task: 2}
-  map_chunk: {runtime: 120, mem_mb: 1000, cpus_per_task: 2}
-  convergence: {runtime: 60, mem_mb: 1000, cpus_per_task: 2}
+  basin_sweep: {runtime: 60, mem_mb: 1000}
+  sf_chunk: {runtime: 60, mem_mb: 1000}
+  map_chunk: {runtime: 120, mem_mb: 1000}
+  convergence: {runtime: 60, mem_mb: 1000}
   simulate: {runtime: 10, mem_mb: 500}
 set-threads:
   basin_sweep: 2
