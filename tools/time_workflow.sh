@@ -2,8 +2,8 @@
 # Time `snakemake -jJ all` from a clean clone of HEAD, as the README's run times
 # are measured: empty numba cache (compilation included), no results.
 #
-# Usage:  bash tools/time_workflow.sh [-j J] [--configfile config/smoke.yaml]
-#   -j J            jobs (default 2)
+# Usage:  bash tools/time_workflow.sh [-jJ | -j J] [--configfile config/smoke.yaml]
+#   -jJ, -j J       jobs (default 2)
 #   --configfile F  config merged over config/config.yaml (default: none)
 # Uses the snakemake on PATH (activate the venv first).  Prints the wall time, the
 # number of jobs, the summed job times from the benchmark files, the peak memory
@@ -16,7 +16,8 @@ jobs=2
 configfile=()
 while [[ $# -gt 0 ]]; do
     case "$1" in
-        -j) jobs="$2"; shift 2 ;;
+        -j|--jobs) jobs="${2:-}"; shift 2 ;;
+        -j*) jobs="${1#-j}"; shift ;;
         --configfile) configfile=(--configfile "$2"); shift 2 ;;
         *) echo "time_workflow.sh: unknown argument $1 (allowed: -j J, --configfile F)" >&2; exit 2 ;;
     esac
