@@ -37,7 +37,18 @@ unset NUMBA_CACHE_DIR ROLL_NUMBA_CACHE_BASE  # the clone's own, empty, cache
 load_before="$(cut -d' ' -f1-3 /proc/loadavg)"
 start=$(date +%s.%N)
 set +e
-snakemake -j"$jobs" all "${configfile[@]}" > "$work/snakemake.log" 2>&1
+snakemake -j"$jobs" all "${configfile[@]}" > "$work/snakemake.log" 2>&1 &
+pid=$!
+main_cpu=0  # CPU seconds of the Snakemake process itself (not its jobs), polled
+tick="$(getconf CLK_TCK)"
+while kill -0 "$pid" 2> /dev/null; do
+    if stat="$(cat /proc/$pid/stat 2> /dev/null)"; then
+        read -r -a f <<< "${stat##*) }"  # fields after the command name; utime is f[11]
+        main_cpu=$(( (f[11] + f[12]) / tick ))
+    fi
+    sleep 1
+done
+wait "$pid"
 rc=$?
 set -e
 end=$(date +%s.%N)
@@ -50,9 +61,9 @@ if [[ $rc -ne 0 ]]; then
 fi
 
 python3 - "$start" "$end" "$jobs" "${configfile[*]:-config/config.yaml}" \
-    "$(git rev-parse --short HEAD)" "$load_before" "$load_after" "$work/snakemake.log" <<'EOF'
+    "$(git rev-parse --short HEAD)" "$load_before" "$load_after" "$work/snakemake.log" "$main_cpu" <<'EOF'
 import csv, pathlib, re, subprocess, sys
-start, end, jobs, config, commit, lb, la, log = sys.argv[1:]
+start, end, jobs, config, commit, lb, la, log, main_cpu = sys.argv[1:]
 wall = float(end) - float(start)
 n_jobs = len(re.findall(r"^Finished jobid", pathlib.Path(log).read_text(), re.M))
 total, peak, where = 0.0, 0.0, ""
@@ -67,6 +78,7 @@ cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.start
 nproc = subprocess.run(["nproc"], capture_output=True, text=True).stdout.strip()
 print(f"commit {commit}, {config}, -j{jobs}: {n_jobs} jobs in {wall:.0f} s "
       f"({int(wall // 60)} min {wall % 60:.0f} s)")
-print(f"summed job time (benchmark files) {total:.0f} s; peak job memory {peak:.0f} MB ({where})")
+print(f"summed job time (benchmark files) {total:.0f} s; Snakemake's own process {main_cpu} CPU s; "
+      f"peak job memory {peak:.0f} MB ({where})")
 print(f"machine: {nproc} cores, {cpu}; load average before {lb}, after {la}")
 EOF
