@@ -8,9 +8,10 @@ numerics:
   steps_per_period: 64
 
 basins:
-  # chunks: 1 (one job per sweep, fewer job start-ups); the goldens of the S_f curve and
-  # the integrity chart were made with chunks: 2, so the golden test also checks that
-  # chunking does not change results.
+  # chunks: 1 (one job per sweep, fewer job start-ups). When this changed from 2, the
+  # goldens of the S_f curve and the integrity chart (made with 2 chunks) equalled the
+  # 1-chunk run in every variable and coordinate at zero tolerance; only their
+  # provenance (the list of chunk inputs) differed, and they were regenerated.
   n: 21
   periods: 20
   window: 8
