@@ -1,6 +1,7 @@
 """Shared test set-up: src/ on the path, and the smoke workflow run used by
 tests/test_workflow.py and tests/test_golden.py (one run per session)."""
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -48,6 +49,19 @@ def output(res: subprocess.CompletedProcess) -> str:
     return res.stdout + res.stderr
 
 
+def job_stats(text: str) -> dict[str, int]:
+    """The "Job stats" table of a (dry) run as {rule: count}, without "total"."""
+    if "Nothing to be done" in text:
+        return {}
+    block = text.split("Job stats:", 1)[1]
+    stats = {}
+    for line in block.splitlines()[3:]:
+        m = re.fullmatch(r"\s*(\w+)\s+(\d+)\s*", line)
+        if not m:
+            break
+        stats[m.group(1)] = int(m.group(2))
+    stats.pop("total", None)
+    return stats
 
 
 @pytest.fixture(scope="session")

@@ -36,7 +36,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import ROOT, SMOKE, copy_repo, output, snakemake  # shared helpers
+from conftest import ROOT, SMOKE, copy_repo, job_stats, output, snakemake  # shared helpers
 from roll.golden import compare
 from roll.io import read_netcdf
 
@@ -103,18 +103,6 @@ def _sacct_jobs(run_id: str, env) -> list[dict[str, str]]:
             for line in res.stdout.splitlines() if line.strip()]
 
 
-def _job_counts(text: str) -> dict[str, int]:
-    """The first "Job stats" table of a run log as {rule: count}, without "total"."""
-    block = text.split("Job stats:", 1)[1].splitlines()[3:]
-    counts = {}
-    for line in block:
-        m = re.fullmatch(r"\s*(\w+)\s+(\d+)\s*", line)
-        if not m or m.group(1) == "total":
-            break
-        counts[m.group(1)] = int(m.group(2))
-    return counts
-
-
 def _netcdfs(repo: Path) -> set[Path]:
     return {p.relative_to(repo) for p in (repo / "results").rglob("*.nc")}
 
@@ -159,7 +147,7 @@ def test_smoke_workflow_through_slurm_matches_local_run(slurm_cluster, monkeypat
     # Every non-local job went through SLURM, completed, in the expected partition.
     submitted = dict(re.findall(r"Job (\d+) has been submitted with SLURM jobid (\d+)", log))
     jobs = _sacct_jobs(m.group(1), slurm_cluster)
-    counts = _job_counts(log)
+    counts = job_stats(log)
     remote = sum(counts.values()) - counts.get("all", 0)  # `all` is the only local rule
     assert len(submitted) == remote > 0, (len(submitted), counts)
     assert {j["JobID"] for j in jobs} == set(submitted.values())

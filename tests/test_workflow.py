@@ -8,7 +8,6 @@ config/, src/), so the checkout's results/ and .snakemake/ are never touched.
 from __future__ import annotations
 
 import os
-import re
 import time
 from contextlib import contextmanager
 from pathlib import Path
@@ -18,22 +17,7 @@ import yaml
 
 pytestmark = pytest.mark.workflow
 
-from conftest import ROOT, SMOKE, copy_repo, output, snakemake  # noqa: E402  (shared helpers)
-
-
-def job_stats(text: str) -> dict[str, int]:
-    """The "Job stats" table of a (dry) run as {rule: count}, without "total"."""
-    if "Nothing to be done" in text:
-        return {}
-    block = text.split("Job stats:", 1)[1]
-    stats = {}
-    for line in block.splitlines()[3:]:
-        m = re.fullmatch(r"\s*(\w+)\s+(\d+)\s*", line)
-        if not m:
-            break
-        stats[m.group(1)] = int(m.group(2))
-    stats.pop("total", None)
-    return stats
+from conftest import ROOT, SMOKE, copy_repo, job_stats, output, snakemake  # noqa: E402
 
 
 def config_figures(name: str) -> dict:

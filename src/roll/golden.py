@@ -44,10 +44,9 @@ def _same_values(a, b) -> bool:
 
 
 def _same_attr(a, b) -> bool:
-    if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
+    if isinstance(a, np.ndarray) or isinstance(b, np.ndarray) or (
+            isinstance(a, float) and isinstance(b, float)):
         return _same_values(a, b)
-    if isinstance(a, float) and isinstance(b, float) and np.isnan(a) and np.isnan(b):
-        return True
     return a == b
 
 
