@@ -18,6 +18,7 @@ report: "workflow/report/workflow.rst"
 
 
 include: "workflow/rules/common.smk"
+include: "workflow/rules/kernels.smk"
 include: "workflow/rules/unperturbed.smk"
 include: "workflow/rules/simulate.smk"
 include: "workflow/rules/figures.smk"

@@ -2,9 +2,10 @@
 # Time `snakemake -jJ all` from a clean clone of HEAD, as the README's run times
 # are measured: empty numba cache (compilation included), no results.
 #
-# Usage:  bash tools/time_workflow.sh [-jJ | -j J] [--configfile config/smoke.yaml]
+# Usage:  bash tools/time_workflow.sh [-jJ | -j J] [--configfile config/smoke.yaml] [-- ARGS]
 #   -jJ, -j J       jobs (default 2)
 #   --configfile F  config merged over config/config.yaml (default: none)
+#   -- ARGS         further Snakemake arguments, e.g. -- --scheduler ilp
 # Uses the snakemake on PATH (activate the venv first).  Prints the wall time, the
 # number of jobs, the summed job times from the benchmark files, the peak memory
 # of any job, and the machine (nproc, CPU model, load average before and after).
@@ -14,12 +15,14 @@ set -euo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 jobs=2
 configfile=()
+extra=()
 while [[ $# -gt 0 ]]; do
     case "$1" in
         -j|--jobs) jobs="${2:-}"; shift 2 ;;
         -j*) jobs="${1#-j}"; shift ;;
         --configfile) configfile=(--configfile "$2"); shift 2 ;;
-        *) echo "time_workflow.sh: unknown argument $1 (allowed: -j J, --configfile F)" >&2; exit 2 ;;
+        --) shift; extra=("$@"); break ;;
+        *) echo "time_workflow.sh: unknown argument $1 (allowed: -j J, --configfile F, -- ARGS)" >&2; exit 2 ;;
     esac
 done
 if ! [[ "$jobs" =~ ^[1-9][0-9]*$ ]]; then
@@ -37,7 +40,7 @@ unset NUMBA_CACHE_DIR ROLL_NUMBA_CACHE_BASE  # the clone's own, empty, cache
 load_before="$(cut -d' ' -f1-3 /proc/loadavg)"
 start=$(date +%s.%N)
 set +e
-snakemake -j"$jobs" all "${configfile[@]}" > "$work/snakemake.log" 2>&1 &
+snakemake -j"$jobs" all "${extra[@]}" "${configfile[@]}" > "$work/snakemake.log" 2>&1 &
 pid=$!
 main_cpu=0  # CPU seconds of the Snakemake process itself (not its jobs), polled
 tick="$(getconf CLK_TCK)"
@@ -61,7 +64,7 @@ if [[ $rc -ne 0 ]]; then
 fi
 
 python3 - "$start" "$end" "$jobs" "${configfile[*]:-config/config.yaml}" \
-    "$(git rev-parse --short HEAD)" "$load_before" "$load_after" "$work/snakemake.log" "$main_cpu" <<'EOF'
+    "$(git rev-parse --short HEAD)${extra[*]:+ ${extra[*]}}" "$load_before" "$load_after" "$work/snakemake.log" "$main_cpu" <<'EOF'
 import csv, pathlib, re, subprocess, sys
 start, end, jobs, config, commit, lb, la, log, main_cpu = sys.argv[1:]
 wall = float(end) - float(start)

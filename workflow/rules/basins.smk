@@ -9,6 +9,7 @@ rule basin_sweep:
     """Basins over the grazing orbit at the amplitudes the basin figures show."""
     input:
         lib=lib_deps("workflow/scripts/basin_sweep.py"),
+        kernels=KERNELS,
     output:
         "results/basins/{sweep}.nc",
     params:
@@ -36,6 +37,7 @@ rule sf_chunk:
     must stay visible to the rerun triggers after the sweep is gathered)."""
     input:
         lib=lib_deps("workflow/scripts/basin_sweep.py"),
+        kernels=KERNELS,
     output:
         "results/sf/chunks/{sweep}_c{i}.nc",
     params:
@@ -85,6 +87,7 @@ rule map_chunk:
     """A chunk (in nu) of an integrity chart S_f(nu, a)."""
     input:
         lib=lib_deps("workflow/scripts/stability_map.py"),
+        kernels=KERNELS,
     output:
         "results/maps/chunks/{map}_c{i}.nc",
     params:
@@ -132,6 +135,7 @@ rule convergence:
     """S_f of one case against periods, grid size and steps per period."""
     input:
         lib=lib_deps("workflow/scripts/convergence.py"),
+        kernels=KERNELS,
     output:
         "results/convergence/{case}.nc",
     params:

@@ -21,6 +21,7 @@ rule bifurcation_sweep:
     """Classify the grazing-orbit sample at every value of one diagram's sweep."""
     input:
         lib=lib_deps("workflow/scripts/bifurcation_sweep.py"),
+        kernels=KERNELS,
     output:
         "results/bifurcation/{fig}.nc",
     params:
@@ -72,6 +73,7 @@ rule regime_claims:
     regime the thesis names in words (sections 3.4.1, 4.2.2, 4.3.2)."""
     input:
         lib=lib_deps("workflow/scripts/bifurcation_claims.py"),
+        kernels=KERNELS,
     output:
         "results/bifurcation/regime_claims.nc",
     params:

@@ -228,3 +228,9 @@ def lib_deps(script):
                     seen.add(file)
                     todo.append((file, sub))
     return sorted(file.relative_to(REPO).as_posix() for file in seen)
+
+
+# The numba cache filled once by rule numba_kernels (workflow/rules/kernels.smk);
+# an input of the rules that run the lane kernel, for job order only (ancient: it
+# never makes their results out of date).
+KERNELS = ancient("results/cache/numba_kernels.json")

@@ -27,6 +27,7 @@ rule panel_search:
     pick the first initial condition with the panel's target regime."""
     input:
         lib=lib_deps("workflow/scripts/panel_search.py"),
+        kernels=KERNELS,
     output:
         "results/search/{search}.nc",
     params:

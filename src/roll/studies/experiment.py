@@ -28,7 +28,6 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 import pandas as pd
-import scipy.optimize
 import xarray as xr
 
 from roll.models.experiment import (
@@ -530,6 +529,8 @@ def calibrate_wave_amplitude(model: Mapping, excitation: Mapping, motor_speed: f
                 if span(a)[0] < target:
                     break
                 bracket_hi = a
+            import scipy.optimize  # noqa: PLC0415  (0.3 s; the figure jobs never need it)
+
             eta = scipy.optimize.brentq(lambda v: span(v)[0] - target, prev[0], bracket_hi,
                                         xtol=xtol)
             break
