@@ -8,10 +8,11 @@ numerics:
   steps_per_period: 64
 
 basins:
-  # chunks: 1 (one job per sweep, fewer job start-ups). When this changed from 2, the
-  # goldens of the S_f curve and the integrity chart (made with 2 chunks) equalled the
-  # 1-chunk run in every variable and coordinate at zero tolerance; only their
-  # provenance (the list of chunk inputs) differed, and they were regenerated.
+  # chunks: 1: each S_f sweep and integrity chart is one job (rules sf_sweep /
+  # map_sweep), with nothing to gather - fewer job start-ups.  Chunking never changes
+  # the data: the goldens made with 2 chunks, then with 1 chunk and a gather job, and
+  # then with one job equalled each other in every variable and coordinate at zero
+  # tolerance; only their provenance (what they were made from) differed.
   n: 21
   periods: 20
   window: 8

@@ -56,8 +56,8 @@ def test_changing_one_study_parameter_reruns_only_its_jobs(smoke_run):
         text = output(res)
         planned = {line.split()[1].rstrip(":") for line in text.splitlines()
                    if line.startswith(("rule ", "localrule "))}
-        assert "sf_chunk" in planned and "sf_gather" in planned, planned
-        allowed = {"sf_chunk", "sf_gather", "basin_figure", "basin_thresholds", "claims", "all"}
+        assert "sf_sweep" in planned, planned  # one job per sweep in the smoke config
+        allowed = {"sf_sweep", "basin_figure", "basin_thresholds", "claims", "all"}
         assert planned <= allowed, planned - allowed
         assert "wildcards: fig=fig3_09" not in text  # basin panels are not S_f sweeps
     finally:
@@ -80,7 +80,7 @@ def test_interrupted_run_finishes_with_the_same_datasets(smoke_run, tmp_path_fac
     deadline = time.time() + 600
     try:
         while time.time() < deadline and proc.poll() is None:
-            if any((work / "results" / "sf" / "chunks").glob("*.nc")) if (work / "results" / "sf" / "chunks").is_dir() else False:
+            if (work / "results" / "sf").is_dir() and any((work / "results" / "sf").glob("*.nc")):
                 break
             time.sleep(0.5)
         assert proc.poll() is None, "the run ended before it could be interrupted"

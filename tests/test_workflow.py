@@ -24,6 +24,16 @@ def config_figures(name: str) -> dict:
     return yaml.safe_load((ROOT / "config" / name).read_text())["figures"]
 
 
+def merged_config(configfile: str | None) -> dict:
+    """config.yaml with ``configfile`` merged over it key by key (as Snakemake does)."""
+    def merge(base, over):
+        for k, v in over.items():
+            base[k] = merge(base.get(k, {}), v) if isinstance(v, dict) and isinstance(base.get(k), dict) else v
+        return base
+    cfg = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+    return merge(cfg, yaml.safe_load((ROOT / configfile).read_text())) if configfile else cfg
+
+
 @pytest.fixture(scope="module")
 def repo(tmp_path_factory) -> Path:
     """A pristine copy for read-only checks (lint, dry runs, bad configs)."""
@@ -70,6 +80,18 @@ def test_dry_run(repo, configfile):
     assert stats["simulate"] == len(runs)
     assert stats["panel_search"] == len(searches) == stats["simulate_searched"] == len(searched)
     assert len(runs) + len(searched) < n_panels
+    # A sweep in one chunk is one job; in k chunks, k jobs and a gather (config basins.*.chunks).
+    # The lane kernel is compiled by one job before the sweeps.
+    basins = merged_config(configfile)["basins"]
+    for kind, one, chunk, gather in (("sf", "sf_sweep", "sf_chunk", "sf_gather"),
+                                     ("map", "map_sweep", "map_chunk", "map_gather")):
+        k, n = basins[kind]["chunks"], stats.get(one, 0) + stats.get(gather, 0)
+        assert n > 0, (kind, stats)
+        if k == 1:
+            assert chunk not in stats and gather not in stats, stats
+        else:
+            assert one not in stats and stats[chunk] == k * stats[gather], stats
+    assert stats["numba_kernels"] == 1
 
 
 def test_smoke_and_paper_cover_every_figure():
@@ -205,7 +227,9 @@ def all_jobs(smoke_run) -> dict[str, int]:
     return stats
 
 
-COMPUTE_RULES = {"simulate", "basin_sweep", "sf_chunk", "map_chunk", "convergence"}
+# The smoke config runs each S_f sweep and integrity chart in one job (sf_sweep,
+# map_sweep); configs with more chunks run sf_chunk / map_chunk and a gather.
+COMPUTE_RULES = {"simulate", "basin_sweep", "sf_sweep", "map_sweep", "convergence"}
 
 
 @pytest.mark.parametrize("module,must,must_not", [
@@ -215,12 +239,12 @@ COMPUTE_RULES = {"simulate", "basin_sweep", "sf_chunk", "map_chunk", "convergenc
     ("plots/unperturbed.py", {"unperturbed_potential", "unperturbed_orbits"},
      COMPUTE_RULES | {"response_figure", "basin_figure"}),
     # the integrator and a model: every simulation-type job and, downstream, its figures
-    ("integrate.py", {"simulate", "response_figure", "basin_sweep", "sf_chunk", "map_chunk",
+    ("integrate.py", {"simulate", "response_figure", "basin_sweep", "sf_sweep", "map_sweep",
                       "convergence", "basin_figure"}, {"unperturbed_potential", "unperturbed_orbits"}),
     ("models/elastic.py", {"simulate", "response_figure", "basin_sweep"},
      {"unperturbed_potential", "unperturbed_orbits"}),
     # basin mapping logic: the basin stage only
-    ("mappers/basins.py", {"basin_sweep", "sf_chunk", "map_chunk", "convergence"},
+    ("mappers/basins.py", {"basin_sweep", "sf_sweep", "map_sweep", "convergence"},
      {"simulate", "response_figure", "unperturbed_potential"}),
     # the parameter set: everything
     ("params.py", None, set()),

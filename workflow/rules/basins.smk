@@ -17,6 +17,7 @@ rule basin_sweep:
             BASIN_SWEEPS[w.sweep], a=list(BASIN_SWEEPS[w.sweep]["a"]), n=BASINS["n"],
             periods=BASINS["periods"], window=BASINS["window"],
             max_attractors=BASINS["max_attractors"]),
+        drop=[],
     log:
         "results/logs/basins/{sweep}.log",
     benchmark:
@@ -32,103 +33,152 @@ rule basin_sweep:
         "../scripts/basin_sweep.py"
 
 
-rule sf_chunk:
-    """One chunk of an S_f(a) sweep (kept, not temp: a params change of a chunk
-    must stay visible to the rerun triggers after the sweep is gathered)."""
-    input:
-        lib=lib_deps("workflow/scripts/basin_sweep.py"),
-        kernels=KERNELS,
-    output:
-        "results/sf/chunks/{sweep}_c{i}.nc",
-    params:
-        run=lambda w: _sweep_params(
-            SF_SWEEPS[w.sweep], a=BF.chunk(SF_A, int(w.i), BASINS["sf"]["chunks"]).tolist(),
-            n=BASINS["sf"]["n"], periods=BASINS["sf"]["periods"], window=2, max_attractors=1),
-    log:
-        "results/logs/sf/{sweep}_c{i}.log",
-    benchmark:
-        "results/benchmarks/sf/{sweep}_c{i}.tsv"
-    threads: BASINS["threads"]
-    resources:
-        mem_mb=1000,
-    wildcard_constraints:
-        sweep=one_of(SF_SWEEPS),
-        i=r"\d+",
-    conda:
-        "../envs/roll.yaml"
-    script:
-        "../scripts/basin_sweep.py"
+if BASINS["sf"]["chunks"] == 1:
+
+    rule sf_sweep:
+        """A whole S_f(a) sweep in one job (basins.sf.chunks = 1: nothing to gather;
+        the same data as the chunks gathered, per-cell maps dropped)."""
+        input:
+            lib=lib_deps("workflow/scripts/basin_sweep.py"),
+            kernels=KERNELS,
+        output:
+            "results/sf/{sweep}.nc",
+        params:
+            run=lambda w: _sf_run(w, SF_A.tolist()),
+            drop=SF_DROP,
+        log:
+            "results/logs/sf/{sweep}.log",
+        benchmark:
+            "results/benchmarks/sf/{sweep}.tsv"
+        threads: BASINS["threads"]
+        resources:
+            mem_mb=1000,
+        wildcard_constraints:
+            sweep=one_of(SF_SWEEPS),
+        conda:
+            "../envs/roll.yaml"
+        script:
+            "../scripts/basin_sweep.py"
+
+else:
+
+    rule sf_chunk:
+        """One chunk of an S_f(a) sweep (kept, not temp: a params change of a chunk
+        must stay visible to the rerun triggers after the sweep is gathered)."""
+        input:
+            lib=lib_deps("workflow/scripts/basin_sweep.py"),
+            kernels=KERNELS,
+        output:
+            "results/sf/chunks/{sweep}_c{i}.nc",
+        params:
+            run=lambda w: _sf_run(w, BF.chunk(SF_A, int(w.i), BASINS["sf"]["chunks"]).tolist()),
+            drop=[],
+        log:
+            "results/logs/sf/{sweep}_c{i}.log",
+        benchmark:
+            "results/benchmarks/sf/{sweep}_c{i}.tsv"
+        threads: BASINS["threads"]
+        resources:
+            mem_mb=1000,
+        wildcard_constraints:
+            sweep=one_of(SF_SWEEPS),
+            i=r"\d+",
+        conda:
+            "../envs/roll.yaml"
+        script:
+            "../scripts/basin_sweep.py"
+
+    rule sf_gather:
+        """Concatenate the chunks of an S_f sweep (basin maps dropped)."""
+        input:
+            chunks=lambda w: [f"results/sf/chunks/{w.sweep}_c{i}.nc"
+                              for i in range(BASINS["sf"]["chunks"])],
+            lib=lib_deps("workflow/scripts/gather.py"),
+        output:
+            "results/sf/{sweep}.nc",
+        params:
+            dim="a",
+            drop=SF_DROP,
+        log:
+            "results/logs/sf/{sweep}_gather.log",
+        wildcard_constraints:
+            sweep=one_of(SF_SWEEPS),
+        conda:
+            "../envs/roll.yaml"
+        script:
+            "../scripts/gather.py"
 
 
-rule sf_gather:
-    """Concatenate the chunks of an S_f sweep (basin maps dropped)."""
-    input:
-        chunks=lambda w: [f"results/sf/chunks/{w.sweep}_c{i}.nc"
-                          for i in range(BASINS["sf"]["chunks"])],
-        lib=lib_deps("workflow/scripts/gather.py"),
-    output:
-        "results/sf/{sweep}.nc",
-    params:
-        dim="a",
-        drop=["basin", "capsize_time", "n_impacts", "status", "attractor", "period",
-              "attractor_period", "attractor_impacts_per_period", "attractor_q",
-              "attractor_dq", "attractor_fraction", "inside"],
-    log:
-        "results/logs/sf/{sweep}_gather.log",
-    wildcard_constraints:
-        sweep=one_of(SF_SWEEPS),
-    conda:
-        "../envs/roll.yaml"
-    script:
-        "../scripts/gather.py"
+if BASINS["map"]["chunks"] == 1:
 
+    rule map_sweep:
+        """A whole integrity chart S_f(nu, a) in one job (basins.map.chunks = 1)."""
+        input:
+            lib=lib_deps("workflow/scripts/stability_map.py"),
+            kernels=KERNELS,
+        output:
+            "results/maps/{map}.nc",
+        params:
+            run=lambda w: _map_run(w, MAP_NU.tolist()),
+        log:
+            "results/logs/maps/{map}.log",
+        benchmark:
+            "results/benchmarks/maps/{map}.tsv"
+        threads: BASINS["threads"]
+        resources:
+            mem_mb=1000,
+        wildcard_constraints:
+            map=one_of(MAPS),
+        conda:
+            "../envs/roll.yaml"
+        script:
+            "../scripts/stability_map.py"
 
-rule map_chunk:
-    """A chunk (in nu) of an integrity chart S_f(nu, a)."""
-    input:
-        lib=lib_deps("workflow/scripts/stability_map.py"),
-        kernels=KERNELS,
-    output:
-        "results/maps/chunks/{map}_c{i}.nc",
-    params:
-        run=lambda w: _sweep_params(
-            MAPS[w.map], nu=BF.chunk(MAP_NU, int(w.i), BASINS["map"]["chunks"]).tolist(),
-            a=MAP_A.tolist(), n=BASINS["map"]["n"], periods=BASINS["map"]["periods"]),
-    log:
-        "results/logs/maps/{map}_c{i}.log",
-    benchmark:
-        "results/benchmarks/maps/{map}_c{i}.tsv"
-    threads: BASINS["threads"]
-    resources:
-        mem_mb=1000,
-    wildcard_constraints:
-        map=one_of(MAPS),
-        i=r"\d+",
-    conda:
-        "../envs/roll.yaml"
-    script:
-        "../scripts/stability_map.py"
+else:
 
+    rule map_chunk:
+        """A chunk (in nu) of an integrity chart S_f(nu, a)."""
+        input:
+            lib=lib_deps("workflow/scripts/stability_map.py"),
+            kernels=KERNELS,
+        output:
+            "results/maps/chunks/{map}_c{i}.nc",
+        params:
+            run=lambda w: _map_run(w, BF.chunk(MAP_NU, int(w.i), BASINS["map"]["chunks"]).tolist()),
+        log:
+            "results/logs/maps/{map}_c{i}.log",
+        benchmark:
+            "results/benchmarks/maps/{map}_c{i}.tsv"
+        threads: BASINS["threads"]
+        resources:
+            mem_mb=1000,
+        wildcard_constraints:
+            map=one_of(MAPS),
+            i=r"\d+",
+        conda:
+            "../envs/roll.yaml"
+        script:
+            "../scripts/stability_map.py"
 
-rule map_gather:
-    """Concatenate the nu-chunks of an integrity chart."""
-    input:
-        chunks=lambda w: [f"results/maps/chunks/{w.map}_c{i}.nc"
-                          for i in range(BASINS["map"]["chunks"])],
-        lib=lib_deps("workflow/scripts/gather.py"),
-    output:
-        "results/maps/{map}.nc",
-    params:
-        dim="nu",
-        drop=[],
-    log:
-        "results/logs/maps/{map}_gather.log",
-    wildcard_constraints:
-        map=one_of(MAPS),
-    conda:
-        "../envs/roll.yaml"
-    script:
-        "../scripts/gather.py"
+    rule map_gather:
+        """Concatenate the nu-chunks of an integrity chart."""
+        input:
+            chunks=lambda w: [f"results/maps/chunks/{w.map}_c{i}.nc"
+                              for i in range(BASINS["map"]["chunks"])],
+            lib=lib_deps("workflow/scripts/gather.py"),
+        output:
+            "results/maps/{map}.nc",
+        params:
+            dim="nu",
+            drop=[],
+        log:
+            "results/logs/maps/{map}_gather.log",
+        wildcard_constraints:
+            map=one_of(MAPS),
+        conda:
+            "../envs/roll.yaml"
+        script:
+            "../scripts/gather.py"
 
 
 rule convergence:

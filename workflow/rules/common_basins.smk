@@ -30,6 +30,24 @@ def _sweep_params(spec, **kw):
                 numerics=BF.numerics(config["numerics"]).__dict__, **kw)
 
 
+#: Per-cell and attractor variables of a basin sweep that an S_f curve does not keep.
+SF_DROP = ["basin", "capsize_time", "n_impacts", "status", "attractor", "period",
+           "attractor_period", "attractor_impacts_per_period", "attractor_q", "attractor_dq",
+           "attractor_fraction", "inside"]
+
+
+def _sf_run(w, a):
+    """The run parameters of S_f sweep ``{sweep}`` at the amplitudes ``a``."""
+    return _sweep_params(SF_SWEEPS[w.sweep], a=a, n=BASINS["sf"]["n"],
+                         periods=BASINS["sf"]["periods"], window=2, max_attractors=1)
+
+
+def _map_run(w, nu):
+    """The run parameters of integrity chart ``{map}`` at the frequencies ``nu``."""
+    return _sweep_params(MAPS[w.map], nu=nu, a=MAP_A.tolist(), n=BASINS["map"]["n"],
+                         periods=BASINS["map"]["periods"])
+
+
 def _basin_figure_inputs(w):
     e = FIGURES[w.fig]
     kind = e["kind"]

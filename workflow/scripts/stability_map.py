@@ -1,4 +1,4 @@
-"""Rule map_chunk: S_f over a (nu, a) grid for one model."""
+"""Rules map_sweep / map_chunk: S_f over a (nu, a) grid for one model."""
 import sys
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w", buffering=1)  # noqa: F821
