@@ -49,6 +49,22 @@ def test_detrend_options():
     assert np.max(a_lin) == pytest.approx(AMP, rel=0.02)
 
 
+@pytest.mark.parametrize("n", [7, 8, 1000, 4097])
+def test_hann_and_mean_removal_agree_with_scipy_signal(n):
+    """The numpy Hann window and mean removal (no scipy.signal import) give the
+    spectrum scipy.signal.get_window("hann") / detrend("constant") give."""
+    import scipy.signal
+
+    x = np.sin(0.37 * np.arange(n)) + 0.2
+    _, amp = amplitude_spectrum(x, 0.1)
+    w = scipy.signal.get_window("hann", n, fftbins=True)
+    ref = np.abs(np.fft.rfft(scipy.signal.detrend(x, type="constant") * w)) / w.sum()
+    ref[1:] *= 2.0
+    if n % 2 == 0:
+        ref[-1] /= 2.0
+    np.testing.assert_allclose(amp, ref, rtol=1e-12, atol=1e-15)
+
+
 def test_rejects_bad_input():
     with pytest.raises(ValueError):
         amplitude_spectrum(np.array([0.0, np.nan, 1.0]), 0.1)

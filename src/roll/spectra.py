@@ -28,6 +28,12 @@ def _as_series(x, dt: float) -> np.ndarray:
     return x
 
 
+def _scipy_signal():
+    import scipy.signal  # here, not at module level: its import costs ~0.6 s
+
+    return scipy.signal
+
+
 def amplitude_spectrum(x, dt: float, window: str | None = "hann",
                        detrend: bool | str = True) -> tuple[np.ndarray, np.ndarray]:
     """One-sided FFT amplitude spectrum of a uniformly sampled series.
@@ -54,16 +60,22 @@ def amplitude_spectrum(x, dt: float, window: str | None = "hann",
         so ``A sin(w t)`` sampled over an integer number of periods gives a peak
         of height ``A`` at ``omega = w``.
     """
-    import scipy.signal  # here, not at module level: it costs ~0.6 s of start-up
-
     x = _as_series(x, dt)
     n = x.size
     if detrend is True:
         detrend = "constant"
-    if detrend:
-        x = scipy.signal.detrend(x, type=detrend)
-    w = np.ones(n) if window in (None, "boxcar", "rect", "rectangular") else \
-        scipy.signal.get_window(window, n, fftbins=True)
+    if detrend == "constant":
+        x = x - np.mean(x)  # what scipy.signal.detrend(type="constant") computes
+    elif detrend:
+        x = _scipy_signal().detrend(x, type=detrend)
+    if window in (None, "boxcar", "rect", "rectangular"):
+        w = np.ones(n)
+    elif window == "hann":
+        # The periodic Hann window of scipy.signal.get_window("hann", n) (equal to
+        # within 1 ulp); numpy's spares the FFT figures scipy.signal's import.
+        w = np.hanning(n + 1)[:-1]
+    else:
+        w = _scipy_signal().get_window(window, n, fftbins=True)
     spectrum = np.fft.rfft(x * w)
     amplitude = np.abs(spectrum) / w.sum()
     amplitude[1:] *= 2.0
