@@ -1,5 +1,6 @@
-# Smoke configuration: the same figures as config/config.yaml on tiny grids, for CI
-# and golden files (`snakemake -j2 --configfile config/smoke.yaml`).
+# Smoke configuration: the same figures as config/config.yaml on tiny grids, with
+# fewer response panels, for CI and golden files
+# (`snakemake -j2 all --configfile config/smoke.yaml`, about 3 minutes on 2 cores).
 # Snakemake merges this file over config/config.yaml key by key (lists are
 # replaced), so only what differs is written here; every figure of config.yaml
 # must be listed so that none runs at full size (tests/test_workflow.py checks it).
@@ -24,30 +25,47 @@ basins:
 figures:
   fig3_02: {n: 201}
   fig3_03: {n: 201}
-  fig3_05: &nu088 {periods: 40, transient: 20, window: [30, 40]}
+  # Response figures: every one is drawn, from fewer panels than config.yaml (lists
+  # replace, so the panels kept are repeated here): each panel is a simulation job,
+  # or a search and a simulation.  Kept: Fig. 3.5(d) (its search is a golden), one
+  # figure of each group with two panels (a two-column grid, two-model rows), and
+  # the overlays of Figs. 4.32-4.34 whole (the Model 2 run of Fig. 4.34 is a golden).
+  fig3_05: &nu088
+    periods: 40
+    transient: 20
+    window: [30, 40]
+    panels:
+      - {a: 0.02,  search: {regime: period_one}}
+      - {a: 0.094, search: {regime: multi_periodic, period: 4, impacts_per_cycle: 2}}
   fig3_06: *nu088
   fig3_07: *nu088
   fig3_08: *nu088
-  fig3_11: *nu088
-  fig3_12: *nu088
-  fig3_13: *nu088
-  fig3_14: *nu088
-  fig3_17: *nu088
-  fig3_18: *nu088
-  fig3_19: *nu088
-  fig3_20: *nu088
+  fig3_11: &nu094 {<<: *nu088, panels: [{a: 0.04, search: {regime: period_two}}]}
+  fig3_12: *nu094
+  fig3_13: *nu094
+  fig3_14: *nu094
+  fig3_17: &nu12
+    <<: *nu088
+    panels: [{a: 0.088, search: {regime: period_one_impact, period: 1, impacts_per_cycle: 1}}]
+  fig3_18: *nu12
+  fig3_19: *nu12
+  fig3_20: *nu12
   fig4_02: &resp4 {periods: 40, transient: 20, window: [30, 40]}
-  fig4_03: *resp4
-  fig4_04: *resp4
-  fig4_05: *resp4
-  fig4_06: *resp4
-  fig4_07: *resp4
-  fig4_08: *resp4
+  fig4_03: {<<: *resp4, panels: [{a: 0.06, z0: 0.11, dz0: -0.19, model: model1, e: 0.8, label: "Inelastic impact (Model 1), e = 0.8"}]}
+  fig4_04: {<<: *resp4, panels: [{a: 0.084, z0: 0.15, dz0: 0.31, label: "Elastic impact, e = 1"}]}
+  fig4_05: {<<: *resp4, panels: [{a: 0.084, z0: 0.01, dz0: 0.03, model: model1, e: 0.8, label: "Inelastic impact (Model 1), e = 0.8"}]}
+  fig4_06: {<<: *resp4, panels: [{a: 0.104, z0: 0.01, dz0: 0.01, label: "Elastic impact, e = 1"}]}
+  fig4_07: {<<: *resp4, panels: [{a: 0.104, z0: 0.15, dz0: -0.11, model: model1, e: 0.8, label: "Inelastic impact (Model 1), e = 0.8"}]}
+  fig4_08: {<<: *resp4, panels: [{a: 0.104, z0: 0.15, dz0: 0.09, label: "Elastic impact, e = 1"}]}
   fig4_17: *resp4
-  fig4_18: *resp4
-  fig4_19: *resp4
-  fig4_20: *resp4
-  fig4_09: {periods: 20}
+  fig4_18: {<<: *resp4, panels: [{a: 0.12, z0: 0.01, dz0: 0.01, model: model2, label: "Model 2"}]}
+  fig4_19: {<<: *resp4, panels: [{a: 0.12, z0: 0.01, dz0: 0.03, label: "Model 1"}]}
+  fig4_20: {<<: *resp4, panels: [{a: 0.12, z0: 0.19, dz0: 0.13, model: model2, label: "Model 2"}]}
+  fig4_09:
+    periods: 20
+    panels:
+      - {a: 0.104, z0: 0.65, dz0: -0.33, label: "Elastic impact, e = 1"}
+      - {a: 0.104, z0: 0.65, dz0: -0.33, model: model1, e: 0.8, label: "Model 1, e = 0.8"}
   fig4_32: {periods: 10}
   fig4_33: {periods: 10}
   fig4_34: {periods: 10}

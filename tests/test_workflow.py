@@ -56,7 +56,8 @@ def test_dry_run(repo, configfile):
     res = snakemake(repo, *args)
     assert res.returncode == 0, output(res)
     stats = job_stats(output(res))
-    figures = config_figures("config.yaml").values()
+    config = merged_config(configfile)
+    figures = config["figures"].values()
     kinds = ("time_history", "fft", "phase", "poincare", "combined", "overlay")
     response = [f for f in figures if f["kind"] in kinds]
     assert stats["response_figure"] == len(response)
@@ -82,7 +83,7 @@ def test_dry_run(repo, configfile):
     assert len(runs) + len(searched) < n_panels
     # A sweep in one chunk is one job; in k chunks, k jobs and a gather (config basins.*.chunks).
     # The lane kernel is compiled by one job before the sweeps.
-    basins = merged_config(configfile)["basins"]
+    basins = config["basins"]
     for kind, one, chunk, gather in (("sf", "sf_sweep", "sf_chunk", "sf_gather"),
                                      ("map", "map_sweep", "map_chunk", "map_gather")):
         k, n = basins[kind]["chunks"], stats.get(one, 0) + stats.get(gather, 0)
