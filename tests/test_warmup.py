@@ -1,0 +1,55 @@
+"""roll.warmup: one job compiles what the sweep, basin, bifurcation and search
+jobs run, so none of them compiles anything afterwards (rule numba_kernels)."""
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+
+from conftest import ROOT
+
+# The workloads of the rules that take the numba_kernels output, at smoke-like
+# settings and both models (different sizes, settings and models than the warm-up).
+CHECK = """
+import json
+from roll.classify import ClassifySettings
+from roll.mappers.basins import basin_sweep, convergence_study, stability_map
+from roll.mappers.bifurcation import bifurcation_sweep
+from roll.panel_search import search_initial_condition
+from roll.params import Numerics, RollParams
+from roll.warmup import cache_stats
+
+num = Numerics(steps_per_period=64)
+s = ClassifySettings(settle_max=600, lyap_periods=200, zero_one_c=8)
+for model in ("elastic", "model1", "model2"):
+    p = RollParams(model=model, nu=0.88, a=0.06, e=0.8)
+    bifurcation_sweep(p, "a", [0.02, 0.1], n_ic=2, numerics=num, settings=s, n_samples=8)
+    basin_sweep(p, [0.05, 0.1], 5, 4, num, 1, 8, 4)
+    stability_map(p, [0.8, 1.0], [0.05], 5, 4, num, 1)
+    search_initial_condition(p, {"regime": "period_one"}, n_ic=2, numerics=num, settings=s)
+convergence_study(RollParams(model="elastic", nu=0.88, a=0.1), 5, 4, num, [3, 5], [2, 4], [32, 64])
+print(json.dumps(cache_stats()))
+"""
+
+
+def _run(code: str, cache_base) -> str:
+    env = {k: v for k, v in os.environ.items() if k not in ("NUMBA_CACHE_DIR", "ROLL_NUMBA_CACHE_BASE")}
+    env.update(ROLL_NUMBA_CACHE_BASE=str(cache_base), PYTHONPATH=str(ROOT / "src"))
+    res = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
+                         timeout=900)
+    assert res.returncode == 0, res.stderr[-3000:]
+    return res.stdout.strip().splitlines()[-1]
+
+
+def test_after_compile_kernels_the_sweep_rules_compile_nothing(tmp_path):
+    record = json.loads(_run("import json; from roll.warmup import compile_kernels; "
+                             "print(json.dumps(compile_kernels()))", tmp_path))
+    assert record["cache_dir"].startswith(str(tmp_path))
+    assert set(record["seconds"]) == {"basin_sweep", "classify_batch"}
+    compiled = {k for k, v in record["dispatchers"].items() if v["misses"]}
+    assert {"roll.lanes.lanes_kernel", "roll.integrate.integrate_kernel"} <= compiled, compiled
+    stats = json.loads(_run(CHECK, tmp_path))
+    misses = {k: v["misses"] for k, v in stats.items() if v["misses"]}
+    assert misses == {}, misses  # everything loaded from the cache the warm-up filled
+    assert stats["roll.lanes.lanes_kernel"]["hits"] >= 1
