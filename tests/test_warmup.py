@@ -1,5 +1,6 @@
-"""roll.warmup: one job compiles what the sweep, basin, bifurcation and search
-jobs run, so none of them compiles anything afterwards (rule numba_kernels)."""
+"""roll.batch.compile_lanes_kernel (rule numba_kernels): one job compiles the lane
+kernel, and the sweep, basin, bifurcation and search jobs then load it from the
+cache instead of compiling it again."""
 from __future__ import annotations
 
 import json
@@ -10,15 +11,15 @@ import sys
 from conftest import ROOT
 
 # The workloads of the rules that take the numba_kernels output, at smoke-like
-# settings and both models (different sizes, settings and models than the warm-up).
+# settings and three models (other sizes, settings and models than the warm-up).
 CHECK = """
 import json
+from roll.batch import cache_stats
 from roll.classify import ClassifySettings
 from roll.mappers.basins import basin_sweep, convergence_study, stability_map
 from roll.mappers.bifurcation import bifurcation_sweep
 from roll.panel_search import search_initial_condition
 from roll.params import Numerics, RollParams
-from roll.warmup import cache_stats
 
 num = Numerics(steps_per_period=64)
 s = ClassifySettings(settle_max=600, lyap_periods=200, zero_one_c=8)
@@ -33,23 +34,24 @@ print(json.dumps(cache_stats()))
 """
 
 
-def _run(code: str, cache_base) -> str:
+def _run(code: str, cache_base) -> dict:
     env = {k: v for k, v in os.environ.items() if k not in ("NUMBA_CACHE_DIR", "ROLL_NUMBA_CACHE_BASE")}
     env.update(ROLL_NUMBA_CACHE_BASE=str(cache_base), PYTHONPATH=str(ROOT / "src"))
     res = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
                          timeout=900)
     assert res.returncode == 0, res.stderr[-3000:]
-    return res.stdout.strip().splitlines()[-1]
+    return json.loads(res.stdout.strip().splitlines()[-1])
 
 
-def test_after_compile_kernels_the_sweep_rules_compile_nothing(tmp_path):
-    record = json.loads(_run("import json; from roll.warmup import compile_kernels; "
-                             "print(json.dumps(compile_kernels()))", tmp_path))
+def test_after_the_warm_up_no_job_compiles_the_lane_kernel(tmp_path):
+    record = _run("import json; from roll.batch import compile_lanes_kernel; "
+                  "print(json.dumps(compile_lanes_kernel()))", tmp_path)
     assert record["cache_dir"].startswith(str(tmp_path))
-    assert set(record["seconds"]) == {"basin_sweep", "classify_batch"}
     compiled = {k for k, v in record["dispatchers"].items() if v["misses"]}
-    assert {"roll.lanes.lanes_kernel", "roll.integrate.integrate_kernel"} <= compiled, compiled
-    stats = json.loads(_run(CHECK, tmp_path))
-    misses = {k: v["misses"] for k, v in stats.items() if v["misses"]}
-    assert misses == {}, misses  # everything loaded from the cache the warm-up filled
-    assert stats["roll.lanes.lanes_kernel"]["hits"] >= 1
+    assert {"roll.lanes.lanes_kernel", "roll.lanes._run_block", "roll.integrate._advance_step"} <= compiled
+    stats = _run(CHECK, tmp_path)
+    # what the warm-up compiled is only loaded now; the rest (classifier, attractor
+    # detection, scalar kernel) is compiled by the first job that needs it
+    recompiled = {k for k in compiled if stats.get(k, {}).get("misses")}
+    assert recompiled == set(), recompiled
+    assert stats["roll.lanes.lanes_kernel"] == {"hits": 1, "misses": 0}

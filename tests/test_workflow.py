@@ -82,7 +82,7 @@ def test_dry_run(repo, configfile):
     assert stats["panel_search"] == len(searches) == stats["simulate_searched"] == len(searched)
     assert len(runs) + len(searched) < n_panels
     # A sweep in one chunk is one job; in k chunks, k jobs and a gather (config basins.*.chunks).
-    # The lane kernel is compiled by one job before the sweeps.
+    # The lane kernel is compiled by one job before the sweeps (rule numba_kernels).
     basins = config["basins"]
     for kind, one, chunk, gather in (("sf", "sf_sweep", "sf_chunk", "sf_gather"),
                                      ("map", "map_sweep", "map_chunk", "map_gather")):
@@ -113,6 +113,28 @@ def test_slurm_profile_asks_for_as_many_cpus_as_threads():
     for rule, res in prof.get("set-resources", {}).items():
         if "cpus_per_task" in res:
             assert res["cpus_per_task"] == threads.get(rule), rule
+
+
+def test_numba_kernels_imports_only_what_its_users_import(repo):
+    """numba_kernels is a plain input of the rules that run the lane kernel (an
+    ancient() one would let Snakemake miss their edited modules), so each rerun of it
+    reruns them: its library inputs must be among every one of theirs, or an edit of
+    a module they do not use would rerun them for nothing."""
+    res = snakemake(repo, "-n", "--forceall", *SMOKE)
+    assert res.returncode == 0, output(res)
+    inputs = {}
+    for block in output(res).split("\nrule ")[1:]:
+        rule = block.split(":", 1)[0]
+        line = next((l for l in block.splitlines() if l.startswith("    input: ")), "")
+        inputs.setdefault(rule, set(line[len("    input: "):].split(", ")))
+    kernels = "results/cache/numba_kernels.json"
+    users = {rule for rule, files in inputs.items() if kernels in files}
+    assert {"basin_sweep", "sf_sweep", "map_sweep", "convergence", "bifurcation_sweep",
+            "panel_search", "regime_claims"} <= users, users
+    lib = {f for f in inputs["numba_kernels"] if f.startswith("src/roll/")}
+    assert "src/roll/lanes.py" in lib
+    for rule in users:
+        assert lib <= inputs[rule], (rule, sorted(lib - inputs[rule]))
 
 
 def test_workflow_profile_is_valid(repo):
@@ -177,7 +199,11 @@ def test_smoke_run_produces_every_figure(smoke_run):
     lengths = {f"_P{f['periods']}_" for f in smoke.values() if "periods" in f}
     assert all(any(p in s.name for p in lengths) for s in sims)
     searched = [s for s in sims if "_S" in s.name]
-    assert len(searched) == 14 and all("-n4-s0_P40_" in s.name for s in searched)
+    panels = {(f["nu"], p["a"], tuple(sorted(p["search"].items())))
+              for f in merged_config("config/smoke.yaml")["figures"].values()
+              for p in f.get("panels") or [] if isinstance(p, dict) and p.get("search")}
+    assert len(searched) == len(panels) == 4  # Figs. 3.5(a), 3.5(d), 3.11, 3.17 in the smoke config
+    assert all("-n4-s0_P40_" in s.name for s in searched)
 
 
 def test_smoke_run_is_up_to_date(smoke_run):

@@ -122,3 +122,43 @@ def run_batch(params: RollParams, q0, dq0, periods: int, numerics: Numerics = Nu
                      numerics.max_events_per_step, keep, lane_width, n_blocks,
                      status, tau_end, n_imp, n_stick, final, strobe, imp_window)
     return BatchResult(status, tau_end, n_imp, n_stick, final, strobe, imp_window)
+
+
+# --------------------------------------------------------------------------- #
+# Compile once before a workflow fans out (rule numba_kernels)
+# --------------------------------------------------------------------------- #
+def cache_stats() -> dict:
+    """Per numba dispatcher of the imported ``roll`` modules that this process used:
+    signatures loaded from the on-disk cache (``hits``) and compiled (``misses``)."""
+    import sys  # noqa: PLC0415
+
+    out = {}
+    for name, mod in sorted(sys.modules.items()):
+        if mod is None or not (name == "roll" or name.startswith("roll.")):
+            continue
+        for attr, obj in vars(mod).items():
+            if isinstance(obj, numba.core.dispatcher.Dispatcher) and obj.__module__ == name:
+                hits = sum(obj.stats.cache_hits.values())
+                misses = sum(obj.stats.cache_misses.values())
+                if hits or misses:
+                    out[f"{name}.{attr}"] = {"hits": hits, "misses": misses}
+    return out
+
+
+def compile_lanes_kernel() -> dict:
+    """Run the lane kernel on a tiny batch, so that it and every function it calls
+    are compiled into (or found in) numba's on-disk cache, and say what happened.
+
+    The workflow runs this once, first (rule numba_kernels): two sweep jobs that
+    start together on an empty cache would otherwise both compile the kernel
+    (about 20 s each on the 2-core test machine).  Nothing computed here is kept.
+    Returns a JSON-ready record: cache directory, seconds, and per dispatcher the
+    signatures loaded (hits) and compiled (misses)."""
+    import time  # noqa: PLC0415
+
+    t0 = time.perf_counter()
+    p = RollParams(model="elastic", nu=0.88, a=0.1)
+    run_batch(p, [p.qi + 0.05, 0.0], [0.0, 0.1], 2, Numerics(steps_per_period=16),
+              keep_periods=1)
+    return {"cache_dir": numba.config.CACHE_DIR,
+            "seconds": round(time.perf_counter() - t0, 3), "dispatchers": cache_stats()}

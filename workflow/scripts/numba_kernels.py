@@ -1,12 +1,12 @@
-"""Rule numba_kernels: compile the shared batch kernels into the numba cache once."""
+"""Rule numba_kernels: compile the lane kernel into the numba cache once."""
 import json
 import sys
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w", buffering=1)  # noqa: F821
 
+from roll.batch import compile_lanes_kernel  # noqa: E402
 from roll.io import atomic_text  # noqa: E402
-from roll.warmup import compile_kernels  # noqa: E402
 
-record = compile_kernels()
-print(f"cache {record['cache_dir']}; seconds {record['seconds']}")
+record = compile_lanes_kernel()
+print(f"cache {record['cache_dir']}; {record['seconds']} s")
 atomic_text(snakemake.output[0], json.dumps(record, indent=1) + "\n")  # noqa: F821
