@@ -232,9 +232,9 @@ def lib_deps(script):
 
 # The lane kernel compiled once into the numba cache by rule numba_kernels
 # (workflow/rules/kernels.smk): an input of the rules that run it.  A plain input,
-# not ancient(): Snakemake (9.x) skips its own rerun checks for the jobs below a job
-# that must rerun, and then drops those whose only link to it is ancient, so an
-# edited module of theirs would go unnoticed.  numba_kernels imports only modules
-# that every one of these rules imports too (tests/test_workflow.py checks it), so
-# whenever it reruns they rerun anyway.
+# not ancient(): Snakemake (9.x) skips its own rerun checks for the jobs below a
+# job that must rerun, and then drops those whose only link to it is ancient, so
+# an edited module of theirs would go unnoticed (snakemake/snakemake#4166).
+# numba_kernels imports only modules that every one of these rules imports too
+# (tests/test_workflow.py checks it), so whenever it reruns they rerun anyway.
 KERNELS = "results/cache/numba_kernels.json"
