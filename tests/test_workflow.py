@@ -25,13 +25,13 @@ def config_figures(name: str) -> dict:
 
 
 def merged_config(configfile: str | None) -> dict:
-    """config.yaml with ``configfile`` merged over it key by key (as Snakemake does)."""
-    def merge(base, over):
-        for k, v in over.items():
-            base[k] = merge(base.get(k, {}), v) if isinstance(v, dict) and isinstance(base.get(k), dict) else v
-        return base
+    """config.yaml with ``configfile`` merged over it, by Snakemake's own merge."""
+    from snakemake.utils import update_config
+
     cfg = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
-    return merge(cfg, yaml.safe_load((ROOT / configfile).read_text())) if configfile else cfg
+    if configfile:
+        update_config(cfg, yaml.safe_load((ROOT / configfile).read_text()))
+    return cfg
 
 
 @pytest.fixture(scope="module")
