@@ -21,6 +21,10 @@ pytestmark = pytest.mark.workflow
 
 TARGETS = ("results/basins/elastic_nu0.88_e1.nc", "results/sf/model1_nu0.88_e0.8.nc",
            "results/maps/elastic_e1.nc", "results/eqdamp/surface_wide.nc")
+# the sweep jobs among TARGETS (one job each in the smoke config) and their logs
+SWEEP_LOGS = {"results/basins/elastic_nu0.88_e1.nc": "results/logs/basins/elastic_nu0.88_e1.log",
+              "results/sf/model1_nu0.88_e0.8.nc": "results/logs/sf/model1_nu0.88_e0.8.log",
+              "results/maps/elastic_e1.nc": "results/logs/maps/elastic_e1.log"}
 
 
 def assert_same_data(a_path, b_path):
@@ -77,19 +81,24 @@ def test_interrupted_run_finishes_with_the_same_datasets(smoke_run, tmp_path_fac
     proc = subprocess.Popen([sys.executable, "-m", "snakemake", "-j2", *TARGETS, *SMOKE],
                             cwd=work, env=env, stdout=subprocess.DEVNULL,
                             stderr=subprocess.DEVNULL, start_new_session=True)
+    # Kill while a sweep job is in flight: its script has opened its log, and its
+    # dataset is not there yet. (Waiting for a file under results/sf/ raced: with one
+    # chunk per sweep that file is a final target, and it can be the last to finish.)
+    in_flight = None
     deadline = time.time() + 600
     try:
-        while time.time() < deadline and proc.poll() is None:
-            if (work / "results" / "sf").is_dir() and any((work / "results" / "sf").glob("*.nc")):
-                break
-            time.sleep(0.5)
+        while time.time() < deadline and proc.poll() is None and in_flight is None:
+            in_flight = next((t for t, log in SWEEP_LOGS.items()
+                              if (work / log).is_file() and not (work / t).exists()), None)
+            if in_flight is None:
+                time.sleep(0.05)
         assert proc.poll() is None, "the run ended before it could be interrupted"
         os.killpg(proc.pid, signal.SIGKILL)
     finally:
         proc.wait(timeout=60)
     for path in _netcdf_files(work):  # every file under a final name is complete
         read_netcdf(path)
-    assert not all((work / t).is_file() for t in TARGETS)
+    assert not (work / in_flight).exists(), f"{in_flight} finished before the kill"
     res = snakemake(work, "--unlock", *SMOKE)
     assert res.returncode == 0, output(res)
     res = snakemake(work, "-j2", "--rerun-incomplete", *TARGETS, *SMOKE, timeout=1200)
