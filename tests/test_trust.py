@@ -94,6 +94,7 @@ def test_interrupted_run_finishes_with_the_same_datasets(smoke_run, tmp_path_fac
                 time.sleep(0.05)
         assert proc.poll() is None, "the run ended before it could be interrupted"
         os.killpg(proc.pid, signal.SIGKILL)
+        assert in_flight is not None, "no sweep job started within 600 s"
     finally:
         proc.wait(timeout=60)
     for path in _netcdf_files(work):  # every file under a final name is complete
