@@ -21,10 +21,10 @@ pytestmark = pytest.mark.workflow
 
 TARGETS = ("results/basins/elastic_nu0.88_e1.nc", "results/sf/model1_nu0.88_e0.8.nc",
            "results/maps/elastic_e1.nc", "results/eqdamp/surface_wide.nc")
-# the sweep jobs among TARGETS (one job each in the smoke config) and their logs
-SWEEP_LOGS = {"results/basins/elastic_nu0.88_e1.nc": "results/logs/basins/elastic_nu0.88_e1.log",
-              "results/sf/model1_nu0.88_e0.8.nc": "results/logs/sf/model1_nu0.88_e0.8.log",
-              "results/maps/elastic_e1.nc": "results/logs/maps/elastic_e1.log"}
+# the sweep jobs among TARGETS (one job each in the smoke config) and their logs:
+# results/{stage}/{name}.nc is logged to results/logs/{stage}/{name}.log
+SWEEP_LOGS = {t: t.replace("results/", "results/logs/", 1).removesuffix(".nc") + ".log"
+              for t in TARGETS if t.split("/")[1] in ("basins", "sf", "maps")}
 
 
 def assert_same_data(a_path, b_path):
