@@ -80,7 +80,7 @@ figures:
   # --- Sec. 3.4.1, elastic response records: Figs. 3.5-3.8, 3.11-3.14, 3.17-3.20 ---
   # The thesis gives no initial conditions for these records, only the regime of
   # each panel: `search` names it and the panel_search block below finds the first
-  # grazing-orbit sample point showing it (roll.panel_search); the figure and its
+  # grazing-orbit sample point showing it (roll.mapping.search); the figure and its
   # caption say where none does.  Each group of four figures shares its runs.
   fig3_05: &nu088
     kind: time_history
@@ -407,7 +407,7 @@ experiment:
     fig5_29: {kind: restitution, thesis: "5.29", motor_speeds: [2.4, 2.2]}
 
 # --- Sec. 4.5, equivalent viscous damping: Figs. 4.36-4.54 and the quoted errors ---
-# (roll.studies.eqdamp, workflow/rules/eqdamp.smk). Every run starts from the
+# (roll.eqdamp.study, workflow/rules/eqdamp.smk). Every run starts from the
 # thesis's (z0, z0') = (0.01, 0.01); q_i, nu, a, e are set here, the other
 # coefficients come from `physics`. Both readings of the equivalent damping are
 # always computed: (1-e^2) nu / pi and eq. 4.31's (1-e^2) nu / (2 pi).
@@ -496,7 +496,7 @@ bifurcation:
     fig4_29: {thesis: "4.29", model: model2, e: 0.8, nu: 1.2, sweep: a, start: 0.0, stop: 0.22, step: 0.005}
 
 # --- Initial conditions of the response panels that name a regime (Sec. 3.4.1) ---
-# (roll.panel_search, rules panel_search / simulate_searched): the first of n_ic
+# (roll.mapping.search, rules panel_search / simulate_searched): the first of n_ic
 # seeded grazing-orbit sample points whose classified regime is the panel's target.
 panel_search:
   n_ic: 48

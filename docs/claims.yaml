@@ -1,8 +1,8 @@
 # Claims registry: every checkable number or statement of thesis chapters 3-5 about
 # computed or identified quantities (issue: replication report).  Evaluated by
-# roll.claims (rule claims) into results/report/claims.csv and claims.md.
+# roll.replication.claims (rule claims) into results/report/claims.csv and claims.md.
 # Fields: id, section, figure, words (the thesis's statement), thesis_value,
-# compute (function of roll.claims.COMPUTE and its inputs), tolerance and its
+# compute (function of roll.replication.claims.COMPUTE and its inputs), tolerance and its
 # reason, evidence (what explains a difference), errata (docs/errata.md entry).
 # Nothing here is tuned to make a claim pass.
 claims:

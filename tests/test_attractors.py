@@ -2,8 +2,8 @@
 import numpy as np
 import xarray as xr
 
-from roll.attractors import detect_period, label_attractors
-from roll.mappers.basins import basin_sweep
+from roll.mapping.attractors import detect_period, label_attractors
+from roll.mapping.basins import basin_sweep
 from roll.params import RollParams
 
 

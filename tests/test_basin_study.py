@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from roll.mappers.basins import (basin_grid, basin_sweep, erosion_recovery, erosion_thresholds,
+from roll.mapping.basins import (basin_grid, basin_sweep, erosion_recovery, erosion_thresholds,
                                  stability_map)
 from roll.params import ParameterError, RollParams
 from roll.plots import basins as PB

@@ -2,11 +2,11 @@
 import numpy as np
 import pytest
 
-from roll.batch import run_batch
-from roll.mappers.basins import BASIN_CAPSIZED, BASIN_OUTSIDE, BASIN_SAFE, basin_grid, compute_basin, stability_fraction
+from roll.integrate.batch import run_batch
+from roll.mapping.basins import BASIN_CAPSIZED, BASIN_OUTSIDE, BASIN_SAFE, basin_grid, compute_basin, stability_fraction
 from roll.params import ParameterError, RollParams
 from roll.physics import grazing_energy, potential
-from roll.simulate import simulate
+from roll.integrate.trajectory import simulate
 
 
 def test_grid_covers_grazing_orbit():

@@ -10,13 +10,13 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from roll.classify import PERIODIC_REGIMES, REGIMES, ClassifySettings
+from roll.analysis.classify import PERIODIC_REGIMES, REGIMES, ClassifySettings
 from roll.io import read_netcdf, write_netcdf
-from roll.mappers.bifurcation import bifurcation_sweep, grazing_sample, onset, regime_counts
+from roll.mapping.bifurcation import bifurcation_sweep, grazing_sample, onset, regime_counts
 from roll.params import ParameterError, RollParams
 from roll.physics import grazing_energy, potential
 from roll.plots.bifurcation import bifurcation_figure, regime_points
-from roll.regime_table import (
+from roll.replication.regime_table import (
     CLAIM_REGIMES,
     TABLE_COLUMNS,
     THESIS_CLAIMS,
@@ -26,7 +26,7 @@ from roll.regime_table import (
     claims_table,
     table_csv,
 )
-from roll import sweeps
+from roll.pipeline import sweeps
 
 GOLDEN = Path(__file__).parent / "golden" / "bifurcation_small.nc"
 QUICK = ClassifySettings(settle_max=1500, lyap_periods=300, zero_one_c=16)

@@ -4,7 +4,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from roll import claims as CL
+from roll.replication import claims as CL
 from roll.io import write_netcdf
 
 ROOT = Path(__file__).resolve().parents[1]

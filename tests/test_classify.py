@@ -10,8 +10,8 @@ import math
 import numpy as np
 import pytest
 
-from roll.attractors import detect_period as naive_detect_period
-from roll.classify import (
+from roll.mapping.attractors import detect_period as naive_detect_period
+from roll.analysis.classify import (
     CHAOTIC,
     CHAOTIC_TRANSIENT,
     DECAY,
@@ -28,7 +28,7 @@ from roll.classify import (
     zero_one_test,
 )
 from roll.params import ParameterError, RollParams
-from roll.simulate import simulate
+from roll.integrate.trajectory import simulate
 
 
 def _ic(p, z0, dz0):

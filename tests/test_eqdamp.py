@@ -1,4 +1,4 @@
-"""Tests of the equivalent viscous damping study (thesis section 4.5, roll.studies.eqdamp).
+"""Tests of the equivalent viscous damping study (thesis section 4.5, roll.eqdamp.study).
 
 Hand-computed checkpoints of eqs. 4.27-4.29, 4.32-4.34, the numerical energy balance
 of the linear oscillator with a barrier, the steady-state impact statement of
@@ -20,7 +20,7 @@ import xarray as xr
 from roll import physics
 from roll.io import PROVENANCE_KEYS, read_netcdf, write_netcdf
 from roll.params import Numerics, ParameterError
-from roll.studies import eqdamp as Q
+from roll.eqdamp import study as Q
 
 GOLDEN = Path(__file__).parent / "golden" / "eqdamp_surface_coarse.nc"
 #: The coarse surface of the golden file (smoke-sized).

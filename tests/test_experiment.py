@@ -12,7 +12,7 @@ import math
 import numpy as np
 import pytest
 
-from roll.models.experiment import (
+from roll.experiment.model import (
     ExperimentParams,
     WaveExcitation,
     restitution_law,
@@ -20,7 +20,7 @@ from roll.models.experiment import (
     simulate,
 )
 from roll.params import ParameterError
-from roll.studies import experiment as X
+from roll.experiment import study as X
 
 T = X.THESIS_INPUTS
 

@@ -1,4 +1,4 @@
-"""Tests for roll.figures: config entries -> cases, names, checks, drawing arguments."""
+"""Tests for roll.pipeline.figures: config entries -> cases, names, checks, drawing arguments."""
 from __future__ import annotations
 
 import ast
@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from roll import figures as F
+from roll.pipeline import figures as F
 from roll import physics
 from roll.params import Numerics, ParameterError, RollParams
 
@@ -29,12 +29,12 @@ def entry(**kw):
 
 
 def test_figures_module_imports_only_params():
-    """The workflow reruns a rule when a module it imports changes; roll.figures is
+    """The workflow reruns a rule when a module it imports changes; roll.pipeline.figures is
     imported by every script, so it must not pull in the integrator or plots."""
     tree = ast.parse(Path(F.__file__).read_text())
     names = {n.module for n in ast.walk(tree) if isinstance(n, ast.ImportFrom)}
     names |= {a.name for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names}
-    assert {n for n in names if n and n.startswith("roll")} == {"roll.params", "roll.regimes"}
+    assert {n for n in names if n and n.startswith("roll")} == {"roll.params", "roll.analysis.regimes"}
     regimes = ast.parse(Path(F.__file__).with_name("regimes.py").read_text())
     names = {n.module for n in ast.walk(regimes) if isinstance(n, ast.ImportFrom)}
     assert {n for n in names if n and n.startswith("roll")} == {"roll.params"}

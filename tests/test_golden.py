@@ -10,7 +10,7 @@ import pytest
 
 from roll.golden import compare, compare_file, load_manifest
 from roll.io import read_netcdf
-from roll.mappers.basins import basin_sweep
+from roll.mapping.basins import basin_sweep
 from roll.params import Numerics, RollParams
 
 GOLDEN = Path(__file__).resolve().parent / "golden"

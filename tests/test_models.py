@@ -8,7 +8,7 @@ from scipy.integrate import solve_ivp
 
 from roll.params import Numerics, ParameterError, RollParams
 from roll.physics import energy, grazing_energy, potential, restoring_moment
-from roll.simulate import simulate
+from roll.integrate.trajectory import simulate
 
 BASE = dict(nu=0.88, a=0.06)
 
@@ -268,7 +268,7 @@ def test_restart_from_native_state_continues_exactly(model):
 
 
 def test_numba_cache_key_covers_kernel_modules_only():
-    from roll._cache import kernel_sources
+    from roll.numba_cache import kernel_sources
 
     names = {p.relative_to(p.parents[1]).as_posix() if p.parent.name == "models" else p.name
              for p in kernel_sources()}

@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from roll import figures as F
-from roll.classify import ClassifySettings
-from roll.panel_search import (
+from roll.pipeline import figures as F
+from roll.analysis.classify import ClassifySettings
+from roll.mapping.search import (
     panel_arguments,
     panel_dataset,
     search_arguments,
@@ -16,8 +16,8 @@ from roll.panel_search import (
 )
 from roll.params import Numerics, ParameterError, RollParams
 from roll.plots import response
-from roll.regimes import check_target, describe_regime, regime_matches, target_text
-from roll.simulate import simulate, trajectory_dataset
+from roll.analysis.regimes import check_target, describe_regime, regime_matches, target_text
+from roll.integrate.trajectory import simulate, trajectory_dataset
 
 PHYSICS = {"zeta": 0.01, "gamma": 0.005, "c3": -1.1, "c5": 0.1, "qi": -0.4,
            "q_capsize": 1.0, "eqdamp_reading": "pi", "model1_jump": "delta_limit",

@@ -1,10 +1,10 @@
-"""Tests for roll.spectra: FFT amplitude normalisation and Morlet scalogram shapes."""
+"""Tests for roll.analysis.spectra: FFT amplitude normalisation and Morlet scalogram shapes."""
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from roll.spectra import amplitude_spectrum, morlet_scalogram
+from roll.analysis.spectra import amplitude_spectrum, morlet_scalogram
 
 OMEGA0 = 0.88
 AMP = 0.3

@@ -1,4 +1,4 @@
-"""roll.batch.compile_lanes_kernel (rule numba_kernels): one job compiles the lane
+"""roll.integrate.batch.compile_lanes_kernel (rule numba_kernels): one job compiles the lane
 kernel, and the sweep, basin, bifurcation and search jobs then load it from the
 cache instead of compiling it again."""
 from __future__ import annotations
@@ -14,11 +14,11 @@ from conftest import ROOT
 # settings and three models (other sizes, settings and models than the warm-up).
 CHECK = """
 import json
-from roll.batch import cache_stats
-from roll.classify import ClassifySettings
-from roll.mappers.basins import basin_sweep, convergence_study, stability_map
-from roll.mappers.bifurcation import bifurcation_sweep
-from roll.panel_search import search_initial_condition
+from roll.integrate.batch import cache_stats
+from roll.analysis.classify import ClassifySettings
+from roll.mapping.basins import basin_sweep, convergence_study, stability_map
+from roll.mapping.bifurcation import bifurcation_sweep
+from roll.mapping.search import search_initial_condition
 from roll.params import Numerics, RollParams
 
 num = Numerics(steps_per_period=64)
@@ -44,14 +44,14 @@ def _run(code: str, cache_base) -> dict:
 
 
 def test_after_the_warm_up_no_job_compiles_the_lane_kernel(tmp_path):
-    record = _run("import json; from roll.batch import compile_lanes_kernel; "
+    record = _run("import json; from roll.integrate.batch import compile_lanes_kernel; "
                   "print(json.dumps(compile_lanes_kernel()))", tmp_path)
     assert record["cache_dir"].startswith(str(tmp_path))
     compiled = {k for k, v in record["dispatchers"].items() if v["misses"]}
-    assert {"roll.lanes.lanes_kernel", "roll.lanes._run_block", "roll.integrate._advance_step"} <= compiled
+    assert {"roll.integrate.lanes.lanes_kernel", "roll.integrate.lanes._run_block", "roll.integrate.kernel._advance_step"} <= compiled
     stats = _run(CHECK, tmp_path)
     # what the warm-up compiled is only loaded now; the rest (classifier, attractor
     # detection, scalar kernel) is compiled by the first job that needs it
     recompiled = {k for k in compiled if stats.get(k, {}).get("misses")}
     assert recompiled == set(), recompiled
-    assert stats["roll.lanes.lanes_kernel"] == {"hits": 1, "misses": 0}
+    assert stats["roll.integrate.lanes.lanes_kernel"] == {"hits": 1, "misses": 0}

@@ -5,10 +5,10 @@ investigations of ships impact interaction with one-sided barrier* (PhD thesis,
 Wayne State University).  The package knows nothing of Snakemake.
 
 Importing :mod:`roll` first points numba's on-disk cache at a directory keyed by a
-hash of the package source (see :mod:`roll._cache`), so that editing any module -
+hash of the package source (see :mod:`roll.numba_cache`), so that editing any module -
 not only the one holding a jitted function - can never reuse stale machine code.
 """
-from roll._cache import configure_numba_cache as _configure_numba_cache
+from roll.numba_cache import configure_numba_cache as _configure_numba_cache
 
 __version__ = "0.1.0"
 

@@ -22,8 +22,8 @@ import time
 
 import numpy as np
 
-from roll.batch import DEFAULT_LANE_WIDTH, run_batch
-from roll.mappers.basins import basin_grid
+from roll.integrate.batch import DEFAULT_LANE_WIDTH, run_batch
+from roll.mapping.basins import basin_grid
 from roll.params import MODELS, Numerics, RollParams
 
 

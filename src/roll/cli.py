@@ -98,7 +98,7 @@ def main(argv=None) -> int:
         inputs = {k: v for k, v in vars(args).items() if k != "out"}
         t0 = time.perf_counter()
         if args.command == "simulate":
-            from roll.simulate import check_initial_condition, simulate, trajectory_dataset
+            from roll.integrate.trajectory import check_initial_condition, simulate, trajectory_dataset
             from roll.params import check_periods
 
             check_periods("periods", args.periods, 1)
@@ -109,8 +109,8 @@ def main(argv=None) -> int:
             summary = (f"{'capsized at tau = %.6g' % traj.tau_end if traj.capsized else 'safe'}, "
                        f"{traj.n_impacts} impacts")
         else:
-            from roll.batch import set_threads
-            from roll.mappers.basins import compute_basin
+            from roll.integrate.batch import set_threads
+            from roll.mapping.basins import compute_basin
             from roll.params import check_periods
 
             check_periods("n", args.n, 3, 4001)

@@ -200,13 +200,19 @@ def provenance_attrs(inputs: dict | None = None) -> dict:
 # --------------------------------------------------------------------------- #
 # Attribute helpers
 # --------------------------------------------------------------------------- #
+def var_attrs(units: str, long_name: str, **extra: Any) -> dict:
+    """The CF attribute dict ``{"units": units, "long_name": long_name, **extra}`` of a
+    variable, for building datasets (the one helper; :func:`set_var_attrs` applies it)."""
+    return {"units": units, "long_name": long_name, **extra}
+
+
 def set_var_attrs(da: xr.DataArray, units: str, long_name: str, **extra: Any) -> xr.DataArray:
     """Set ``units``, ``long_name`` and any ``extra`` attributes in place; return ``da``.
 
     Example: ``set_var_attrs(ds["q"], "1", "nondimensional roll angle",
     standard_name="platform_roll")``.
     """
-    da.attrs.update({"units": units, "long_name": long_name, **extra})
+    da.attrs.update(var_attrs(units, long_name, **extra))
     return da
 
 

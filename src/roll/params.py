@@ -37,7 +37,11 @@ class ParameterError(ValueError):
         self.key = key if key is not None else message.split(" ", 1)[0]
 
 
-def _check(name, value, lo=None, hi=None, lo_open=False, hi_open=False, integer=False):
+def check_range(name, value, lo=None, hi=None, lo_open=False, hi_open=False, integer=False):
+    """Raise :class:`ParameterError` unless ``value`` is a finite number (an integer
+    if ``integer``) inside ``[lo, hi]`` (``lo_open`` / ``hi_open`` exclude the end);
+    the message names ``name`` and the allowed range.  The one range validator of
+    the package: parameters, numerics, classifier settings, studies, CLI."""
     if integer:
         if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
             raise ParameterError(f"{name} must be an integer, got {value!r}")
@@ -87,16 +91,16 @@ class RollParams:
             )
         if self.model1_jump not in MODEL1_JUMPS:
             raise ParameterError(f"model1_jump = {self.model1_jump!r} is not one of {MODEL1_JUMPS}")
-        _check("nu", self.nu, 0.0, 10.0, lo_open=True)
-        _check("a", self.a, 0.0, 10.0)
-        _check("e", self.e, 0.0, 1.0, lo_open=True)
-        _check("qi", self.qi, -1.0, 0.0, lo_open=True, hi_open=True)
-        _check("zeta", self.zeta, 0.0, 10.0)
-        _check("gamma", self.gamma, 0.0, 10.0)
-        _check("c3", self.c3, -100.0, 100.0)
-        _check("c5", self.c5, -100.0, 100.0)
-        _check("q_capsize", self.q_capsize, 0.0, 10.0, lo_open=True)
-        _check("v_stick", self.v_stick, 0.0, 1e-2)
+        check_range("nu", self.nu, 0.0, 10.0, lo_open=True)
+        check_range("a", self.a, 0.0, 10.0)
+        check_range("e", self.e, 0.0, 1.0, lo_open=True)
+        check_range("qi", self.qi, -1.0, 0.0, lo_open=True, hi_open=True)
+        check_range("zeta", self.zeta, 0.0, 10.0)
+        check_range("gamma", self.gamma, 0.0, 10.0)
+        check_range("c3", self.c3, -100.0, 100.0)
+        check_range("c5", self.c5, -100.0, 100.0)
+        check_range("q_capsize", self.q_capsize, 0.0, 10.0, lo_open=True)
+        check_range("v_stick", self.v_stick, 0.0, 1e-2)
         if self.qi <= -self.q_capsize:
             raise ParameterError(
                 f"qi = {self.qi} must lie above -q_capsize = {-self.q_capsize}"
@@ -171,6 +175,11 @@ class RollParams:
         return tuple(f.name for f in fields(cls))
 
 
+#: Keys of a config's ``physics`` block: every RollParams field but the ones a figure,
+#: sweep or study sets per case (model, nu, a, e).  The one definition.
+PHYSICS_KEYS = tuple(k for k in RollParams.field_names() if k not in ("model", "nu", "a", "e"))
+
+
 @dataclass(frozen=True)
 class Numerics:
     """Integration settings shared by every model."""
@@ -179,10 +188,10 @@ class Numerics:
     max_events_per_step: int = 256
 
     def __post_init__(self):
-        _check("steps_per_period", self.steps_per_period, 8, 65536, integer=True)
-        _check("max_events_per_step", self.max_events_per_step, 4, 100000, integer=True)
+        check_range("steps_per_period", self.steps_per_period, 8, 65536, integer=True)
+        check_range("max_events_per_step", self.max_events_per_step, 4, 100000, integer=True)
 
 
 def check_periods(name: str, value, lo: int = 0, hi: int = 1_000_000) -> int:
-    _check(name, value, lo, hi, integer=True)
+    check_range(name, value, lo, hi, integer=True)
     return int(value)

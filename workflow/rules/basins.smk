@@ -1,6 +1,6 @@
 """Stage: safe basins, stability fractions, integrity charts, thresholds (thesis
 chapters 3 and 4).  Which sweeps exist is derived from the basin-type figures of
-the config by roll.basin_figures; every sweep is one NetCDF (dimension a, or
+the config by roll.pipeline.basins; every sweep is one NetCDF (dimension a, or
 (nu, a) for an integrity chart), computed in config-set chunks that are
 concatenated exactly (chunking never changes the data); a sweep of one chunk is
 a single job (sf_sweep / map_sweep) with nothing to gather."""

@@ -2,13 +2,13 @@
 3.22, 3.25, 4.12, 4.14, 4.16, 4.23, 4.26, 4.29) and the table of the regimes the
 thesis names in words (results/tables/regimes.csv).
 
-config `bifurcation` -> roll.sweeps -> roll.mappers.bifurcation / roll.regime_table
+config `bifurcation` -> roll.pipeline.sweeps -> roll.mapping.bifurcation / roll.replication.regime_table
 -> results/bifurcation/*.nc -> figures and table.
 
 * bifurcation_sweep    one diagram's sweep over a (or nu): regime, exponent, 0-1
                        statistic, impacts and stroboscopic samples per initial condition
 * bifurcation_figure   the diagram (roll.plots.bifurcation)
-* regime_claims        every regime claim of roll.regime_table.THESIS_CLAIMS classified
+* regime_claims        every regime claim of roll.replication.regime_table.THESIS_CLAIMS classified
 * regime_table         the claims as CSV: regimes found, does the thesis's occur
 
 Included after common.smk (uses lib_deps, one_of, REPO); `bifurcation_targets()`

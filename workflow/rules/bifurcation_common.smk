@@ -2,7 +2,7 @@
 of the config's `bifurcation` section, its targets for rule all and the params
 functions of its rules.  Included by bifurcation.smk; defines no rules.
 """
-from roll import sweeps as SW  # noqa: E402
+from roll.pipeline import sweeps as SW  # noqa: E402
 
 BIF = config.get("bifurcation")
 DIAGRAMS = BIF["diagrams"] if BIF else {}
@@ -28,7 +28,7 @@ def bifurcation_targets():
 
 
 def bifurcation_sweep_args(wildcards):
-    """Keyword arguments of roll.mappers.bifurcation.bifurcation_sweep for ``{fig}``,
+    """Keyword arguments of roll.mapping.bifurcation.bifurcation_sweep for ``{fig}``,
     as plain values (the params trigger compares them between runs)."""
     entry = DIAGRAMS[wildcards.fig]
     return {"entry": dict(entry), "n_ic": BIF["n_ic"], "seed": BIF["seed"],

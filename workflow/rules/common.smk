@@ -25,7 +25,7 @@ if str(SRC) not in sys.path:
 _pythonpath = [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p]
 os.environ.update(PYTHONPATH=os.pathsep.join([str(SRC)] + _pythonpath))
 
-from roll import figures as F  # noqa: E402  (after the environment is set)
+from roll.pipeline import figures as F  # noqa: E402  (after the environment is set)
 from roll.params import ParameterError  # noqa: E402
 
 

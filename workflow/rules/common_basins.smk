@@ -2,7 +2,7 @@
 sweeps and integrity charts the basin-type figures of the config need, and the
 functions the stage's rules use.  Functions only; no rules."""
 
-import roll.basin_figures as BF
+import roll.pipeline.basins as BF
 
 BASINS = config["basins"]
 BASIN_SWEEPS = BF.basin_sweeps(FIGURES)

@@ -2,7 +2,7 @@
 it reads this configuration produces.  Functions only; no rules.  Included after
 every other stage, so their target functions are defined."""
 
-import roll.claims as CL
+import roll.replication.claims as CL
 
 CLAIMS_REGISTRY = "docs/claims.yaml"
 CLAIMS = CL.load_registry(REPO / CLAIMS_REGISTRY)

@@ -1,6 +1,6 @@
 """Stage: the equivalent viscous damping study of thesis section 4.5.
 
-config `eqdamp` -> roll.studies.eqdamp -> results/eqdamp/*.nc -> Figs. 4.36-4.54 and the
+config `eqdamp` -> roll.eqdamp.study -> results/eqdamp/*.nc -> Figs. 4.36-4.54 and the
 table of the three errors the thesis quotes (results/tables/eqdamp_quoted_errors.csv).
 
 * eqdamp_zeta_check   eqs. 4.27-4.29 against a numerical energy balance (one NetCDF)

@@ -2,7 +2,7 @@
 config's `eqdamp` section, its targets for rule all and the params / input functions
 of its rules.  Included by eqdamp.smk; defines no rules.
 """
-from roll.studies import eqdamp as EQ  # noqa: E402
+from roll.eqdamp import study as EQ  # noqa: E402
 
 EQDAMP = config.get("eqdamp")
 EQDAMP_CAPTIONS = REPO / "workflow" / "report"
@@ -37,7 +37,7 @@ def _eq(key):
 
 
 def eqdamp_run(wildcards):
-    """Keyword arguments of roll.studies.eqdamp.compare_run for ``{run}``."""
+    """Keyword arguments of roll.eqdamp.study.compare_run for ``{run}``."""
     run = EQDAMP["runs"][wildcards.run]
     return dict(qi=run["qi"], nu=run["nu"], a=run["a"], e=run["e"], z0=EQDAMP["z0"],
                 dz0=EQDAMP["dz0"], periods=EQDAMP["periods"], transient=EQDAMP["transient"],
@@ -45,7 +45,7 @@ def eqdamp_run(wildcards):
 
 
 def eqdamp_surface_args(wildcards):
-    """Keyword arguments of roll.studies.eqdamp.error_surface for ``{erange}``."""
+    """Keyword arguments of roll.eqdamp.study.error_surface for ``{erange}``."""
     s = EQDAMP["surfaces"]
     lo, hi = s["e_ranges"][wildcards.erange]
     nu, e = EQ.surface_grid(s["nu_min"], s["nu_max"], s["nu_step"], lo, hi, s["n_e"])
@@ -55,7 +55,7 @@ def eqdamp_surface_args(wildcards):
 
 
 def eqdamp_sensitivity_args(wildcards):
-    """Keyword arguments of roll.studies.eqdamp.sensitivity."""
+    """Keyword arguments of roll.eqdamp.study.sensitivity."""
     s = EQDAMP["sensitivity"]
     return dict(cases=EQ.quoted_cases(EQDAMP), z0=EQDAMP["z0"], dz0=EQDAMP["dz0"],
                 periods=EQDAMP["periods"], transient=EQDAMP["transient"],

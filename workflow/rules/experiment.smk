@@ -1,6 +1,6 @@
 """Stage: chapter 5, the model-scale experiment (identification and predictions).
 
-config `experiment` -> roll.studies.experiment / roll.models.experiment ->
+config `experiment` -> roll.experiment.study / roll.experiment.model ->
 results/experiment/*.nc and results/tables/experiment_*.csv -> Figs. 5.13-5.29.
 
 * experiment_identification   eqs. 5.1-5.9, 5.19-5.22: thesis value beside computed (CSV)
@@ -13,10 +13,10 @@ results/experiment/*.nc and results/tables/experiment_*.csv -> Figs. 5.13-5.29.
 * experiment_figure           any figure of experiment.figures
 
 Included after common.smk (uses lib_deps, one_of); `experiment_targets()` lists the
-targets for rule all (helpers live in roll.studies.experiment, so that this file holds
+targets for rule all (helpers live in roll.experiment.study, so that this file holds
 rules only).  Without an `experiment` section in the config nothing is added.
 """
-from roll.studies import experiment as EXP  # noqa: E402
+from roll.experiment import study as EXP  # noqa: E402
 
 EXPERIMENT = config.get("experiment")
 EXPERIMENT_CAPTIONS = REPO / "workflow" / "report"

@@ -2,7 +2,7 @@
 
 
 rule simulate:
-    """Integrate one case of the config (see roll.figures.case_name for the name)."""
+    """Integrate one case of the config (see roll.pipeline.figures.case_name for the name)."""
     input:
         lib=lib_deps("workflow/scripts/simulate.py"),
     output:

@@ -7,7 +7,7 @@ description: >
   angle q = phi / phi_c, time tau = omega_n t). Ranges mirror those enforced by
   roll.params.RollParams / Numerics; cross-field rules (qi > -q_capsize,
   transient < periods, 0 <= z0 < q_capsize - qi, ...) are checked right after this
-  schema by roll.figures.check_globals / check_figure. Every optional key has a
+  schema by roll.pipeline.figures.check_globals / check_figure. Every optional key has a
   default; required keys (figures, and per figure kind, thesis, nu, panels, a,
   orbits, H) have none, so forgetting one is an error rather than a silent guess.
 type: object
@@ -156,9 +156,9 @@ properties:
     description: >
       Chapter 5 (thesis Secs. 5.2-5.5): identification of the ship model, the dimensional
       roll model eqs. 5.12-5.17 with dry friction and the barrier, and its predictions of the
-      experiment (roll.studies.experiment, roll.models.experiment). SI units, angles in
+      experiment (roll.experiment.study, roll.experiment.model). SI units, angles in
       degrees. Cross-field rules (transient < periods, figure motor speeds and barriers among
-      those simulated, model ranges) are checked by roll.studies.experiment.check_config.
+      those simulated, model ranges) are checked by roll.experiment.study.check_config.
       Without this section no chapter-5 target is built.
     type: object
     additionalProperties: false
@@ -276,7 +276,7 @@ properties:
           $ref: "#/$defs/experiment_figure"
   eqdamp:
     description: >
-      Equivalent viscous damping study of thesis Sec. 4.5 (roll.studies.eqdamp,
+      Equivalent viscous damping study of thesis Sec. 4.5 (roll.eqdamp.study,
       workflow/rules/eqdamp.smk): rk, Model 2 and eqdamp compared under both readings
       of the equivalent damping ((1-e^2) nu / pi and eq. 4.31's (1-e^2) nu / (2 pi)),
       the energy error of eqs. 4.33-4.34 (as printed and as a relative RMS error, whole
@@ -286,7 +286,7 @@ properties:
       numerics sections; q_i, nu, a, e are this section's. Absent: no eqdamp targets.
       Cross-field rules (transient < periods, n_per_period divides
       numerics.steps_per_period, runs named by figures exist, ...) are checked by
-      roll.studies.eqdamp.check_config.
+      roll.eqdamp.study.check_config.
     type: object
     additionalProperties: false
     required: [runs, figures]
@@ -507,8 +507,8 @@ properties:
           $ref: "#/$defs/eqdamp_figure"
   bifurcation:
     description: >
-      Bifurcation diagrams with regime classification (roll.mappers.bifurcation,
-      roll.classify, workflow/rules/bifurcation.smk): for every value of a (or nu) the
+      Bifurcation diagrams with regime classification (roll.mapping.bifurcation,
+      roll.analysis.classify, workflow/rules/bifurcation.smk): for every value of a (or nu) the
       same seeded, space-filling sample of initial conditions inside the grazing orbit
       is settled adaptively and classified (rollover, period-k with impacts per k
       periods, modulated, chaotic by the largest Lyapunov exponent, 0-1 test beside
@@ -518,7 +518,7 @@ properties:
       from the physics and numerics sections. Absent: no bifurcation targets.
       Cross-field rules (start <= stop, every sweep value a valid parameter, the
       classifier's chunk >= window + k_max, ...) are checked by
-      roll.sweeps.check_block.
+      roll.pipeline.sweeps.check_block.
     type: object
     additionalProperties: false
     required: [diagrams]
@@ -550,7 +550,7 @@ properties:
       classifier:
         $ref: "#/$defs/classifier_settings"
       table:
-        description: The regime table results/tables/regimes.csv (roll.regime_table).
+        description: The regime table results/tables/regimes.csv (roll.replication.regime_table).
         type: object
         additionalProperties: false
         default: {}
@@ -579,7 +579,7 @@ properties:
   panel_search:
     description: >
       Reproducible search for the initial condition of a response panel that names a
-      target regime instead of (z0, z0') (roll.panel_search): the seeded grazing-orbit
+      target regime instead of (z0, z0') (roll.mapping.search): the seeded grazing-orbit
       sample of the bifurcation diagrams is classified and the first candidate, in
       sample order, with the target regime is drawn; where none has it the figure and
       its caption say so and the first bounded candidate is shown.
@@ -621,7 +621,7 @@ properties:
 
 $defs:
   classifier_settings:
-    description: Settings of roll.classify.ClassifySettings (defaults are the library's); periods are forcing periods.
+    description: Settings of roll.analysis.classify.ClassifySettings (defaults are the library's); periods are forcing periods.
     type: object
     additionalProperties: false
     default: {}
@@ -929,7 +929,7 @@ $defs:
               required: [regime]
               properties:
                 regime:
-                  description: Regime name of roll.regimes.CLAIM_REGIMES.
+                  description: Regime name of roll.analysis.regimes.CLAIM_REGIMES.
                   type: string
                   enum: [rollover, period_one, period_one_impact, period_two, multi_periodic, modulated, chaotic, unresolved, periodic]
                 period: {description: "Period k in forcing periods (0 - any).", type: integer, minimum: 0, maximum: 256, default: 0}
@@ -950,7 +950,7 @@ $defs:
               maximum: 1
               default: null
 
-  # ---- basin-type figures (workflow/rules/basins.smk, roll.basin_figures) ----
+  # ---- basin-type figures (workflow/rules/basins.smk, roll.pipeline.basins) ----
   basin_spec:
     description: Model, frequency, amplitude and restitution of a basin, each optional where a higher level sets it.
     type: object

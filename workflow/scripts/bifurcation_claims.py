@@ -3,10 +3,10 @@ import sys
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w", buffering=1)  # noqa: F821
 
-from roll.batch import set_threads  # noqa: E402
+from roll.integrate.batch import set_threads  # noqa: E402
 from roll.io import write_netcdf  # noqa: E402
-from roll.regime_table import check_claims  # noqa: E402
-from roll.sweeps import claims_arguments  # noqa: E402
+from roll.replication.regime_table import check_claims  # noqa: E402
+from roll.pipeline.sweeps import claims_arguments  # noqa: E402
 
 sm = snakemake  # noqa: F821
 block = {"table": sm.params.table, "classifier": sm.params.classifier}

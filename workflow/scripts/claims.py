@@ -3,7 +3,7 @@ import sys
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w", buffering=1)  # noqa: F821
 
-from roll import claims  # noqa: E402
+from roll.replication import claims  # noqa: E402
 
 sm = snakemake  # noqa: F821
 rows = claims.evaluate(claims.load_registry(sm.input.registry), {p: p for p in sm.input.data})

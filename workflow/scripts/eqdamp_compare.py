@@ -5,7 +5,7 @@ sys.stderr = sys.stdout = open(snakemake.log[0], "w", buffering=1)  # noqa: F821
 
 from roll.io import write_netcdf  # noqa: E402
 from roll.params import Numerics  # noqa: E402
-from roll.studies.eqdamp import compare_run  # noqa: E402
+from roll.eqdamp.study import compare_run  # noqa: E402
 
 sm = snakemake  # noqa: F821
 ds = compare_run(**sm.params.run, physics=sm.params.physics, numerics=Numerics(**sm.params.numerics))

@@ -4,7 +4,7 @@ import sys
 sys.stderr = sys.stdout = open(snakemake.log[0], "w", buffering=1)  # noqa: F821
 
 from roll.io import write_netcdf  # noqa: E402
-from roll.studies.experiment import calibrate_wave_amplitude  # noqa: E402
+from roll.experiment.study import calibrate_wave_amplitude  # noqa: E402
 
 p, sim = snakemake.params, snakemake.params.simulation  # noqa: F821
 c = dict(p.calibration)

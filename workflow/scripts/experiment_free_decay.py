@@ -4,7 +4,7 @@ import sys
 sys.stderr = sys.stdout = open(snakemake.log[0], "w", buffering=1)  # noqa: F821
 
 from roll.io import write_netcdf  # noqa: E402
-from roll.studies.experiment import free_decay_records  # noqa: E402
+from roll.experiment.study import free_decay_records  # noqa: E402
 
 p, f = snakemake.params, snakemake.params.free_decay  # noqa: F821
 ds = free_decay_records(p.model, f["phi0_deg"], f["duration_s"], f["dt_s"])

@@ -3,7 +3,7 @@ import sys
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w", buffering=1)  # noqa: F821
 
-from roll.studies.experiment import identification_table  # noqa: E402
+from roll.experiment.study import identification_table  # noqa: E402
 
 table = identification_table()
 print(table.to_string())

@@ -4,7 +4,7 @@ import sys
 sys.stderr = sys.stdout = open(snakemake.log[0], "w", buffering=1)  # noqa: F821
 
 from roll.io import read_netcdf  # noqa: E402
-from roll.studies.experiment import predictions_table  # noqa: E402
+from roll.experiment.study import predictions_table  # noqa: E402
 
 table = predictions_table([read_netcdf(f) for f in snakemake.input.responses])  # noqa: F821
 print(table.to_string())

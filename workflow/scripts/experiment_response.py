@@ -4,7 +4,7 @@ import sys
 sys.stderr = sys.stdout = open(snakemake.log[0], "w", buffering=1)  # noqa: F821
 
 from roll.io import read_netcdf, write_netcdf  # noqa: E402
-from roll.studies.experiment import predict_responses  # noqa: E402
+from roll.experiment.study import predict_responses  # noqa: E402
 
 sm, p = snakemake, snakemake.params  # noqa: F821
 eta = float(read_netcdf(sm.input.calibration)["eta"])

@@ -4,7 +4,7 @@ import sys
 sys.stderr = sys.stdout = open(snakemake.log[0], "w", buffering=1)  # noqa: F821
 
 from roll.io import read_netcdf  # noqa: E402
-from roll.studies.experiment import sensitivity_table  # noqa: E402
+from roll.experiment.study import sensitivity_table  # noqa: E402
 
 table = sensitivity_table(read_netcdf(snakemake.input.sensitivity))  # noqa: F821
 print(table.to_string())

@@ -4,7 +4,7 @@ import sys
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w", buffering=1)  # noqa: F821
 
-from roll.batch import compile_lanes_kernel  # noqa: E402
+from roll.integrate.batch import compile_lanes_kernel  # noqa: E402
 from roll.io import atomic_text  # noqa: E402
 
 record = compile_lanes_kernel()

@@ -3,9 +3,9 @@ import sys
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w", buffering=1)  # noqa: F821
 
-from roll.batch import set_threads  # noqa: E402
+from roll.integrate.batch import set_threads  # noqa: E402
 from roll.io import write_netcdf  # noqa: E402
-from roll.panel_search import search_arguments, search_initial_condition  # noqa: E402
+from roll.mapping.search import search_arguments, search_initial_condition  # noqa: E402
 
 case = dict(snakemake.params.case)  # noqa: F821
 ds = search_initial_condition(**search_arguments(case), threads=set_threads(snakemake.threads))  # noqa: F821

@@ -4,7 +4,7 @@ import sys
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w", buffering=1)  # noqa: F821
 
-from roll import figures  # noqa: E402
+from roll.pipeline import figures  # noqa: E402
 from roll.io import read_netcdf  # noqa: E402
 from roll.plots import response  # noqa: E402
 

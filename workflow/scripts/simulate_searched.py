@@ -6,7 +6,7 @@ sys.stderr = sys.stdout = open(snakemake.log[0], "w", buffering=1)  # noqa: F821
 import numba  # noqa: E402
 
 from roll.io import read_netcdf, write_netcdf  # noqa: E402
-from roll.panel_search import panel_arguments, panel_dataset  # noqa: E402
+from roll.mapping.search import panel_arguments, panel_dataset  # noqa: E402
 
 numba.set_num_threads(snakemake.threads)  # noqa: F821  (rule threads bound numba's)
 case = dict(snakemake.params.case)  # noqa: F821

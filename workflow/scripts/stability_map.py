@@ -4,7 +4,7 @@ import sys
 sys.stderr = sys.stdout = open(snakemake.log[0], "w", buffering=1)  # noqa: F821
 
 from roll.io import write_netcdf  # noqa: E402
-from roll.mappers.basins import stability_map  # noqa: E402
+from roll.mapping.basins import stability_map  # noqa: E402
 from roll.params import Numerics, RollParams  # noqa: E402
 
 run = snakemake.params.run  # noqa: F821

@@ -5,7 +5,8 @@ sys.stderr = sys.stdout = open(snakemake.log[0], "w", buffering=1)  # noqa: F821
 
 import numpy as np  # noqa: E402
 
-from roll import figures, physics  # noqa: E402
+from roll.pipeline import figures
+from roll import physics  # noqa: E402
 from roll.plots import unperturbed  # noqa: E402
 
 fig, p, sm = snakemake.params.figure, snakemake.params.physics, snakemake  # noqa: F821

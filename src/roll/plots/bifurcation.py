@@ -1,4 +1,4 @@
-"""Bifurcation diagrams from sweep datasets (:func:`roll.mappers.bifurcation.bifurcation_sweep`):
+"""Bifurcation diagrams from sweep datasets (:func:`roll.mapping.bifurcation.bifurcation_sweep`):
 stroboscopic roll angle q(kT) against the control parameter, markers by regime as
 in the thesis legends (Figs. 3.10, 3.16, 3.22, 3.25, 4.12, 4.14, 4.16, 4.23, 4.26,
 4.29), the rollover range shaded and marked "RM".

@@ -10,8 +10,8 @@
 * :func:`contour_figure` - Figs. 4.51-4.54: contour maps, black (0 %) to white
   (100 %) as in the thesis.
 
-Inputs are datasets of :func:`roll.studies.eqdamp.compare_run` and
-:func:`roll.studies.eqdamp.error_surface`; these functions only draw.
+Inputs are datasets of :func:`roll.eqdamp.study.compare_run` and
+:func:`roll.eqdamp.study.error_surface`; these functions only draw.
 """
 from __future__ import annotations
 

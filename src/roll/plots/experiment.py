@@ -1,5 +1,5 @@
 """Figures of thesis chapter 5 (Figs. 5.13-5.29) from the predictions of
-:mod:`roll.studies.experiment`.
+:mod:`roll.experiment.study`.
 
 Every function takes datasets written by the workflow (or made by the study
 functions directly), draws one thesis figure with its panels in the shared style
@@ -14,10 +14,10 @@ from collections.abc import Sequence
 import numpy as np
 import xarray as xr
 
-from roll.models.experiment import restitution_law
+from roll.experiment.model import restitution_law
 from roll.plots import style
-from roll.spectra import amplitude_spectrum
-from roll.studies import experiment as X
+from roll.analysis.spectra import amplitude_spectrum
+from roll.experiment import study as X
 
 __all__ = [
     "case_title",

@@ -27,7 +27,7 @@ import xarray as xr
 from matplotlib.figure import Figure
 
 from roll.plots import style
-from roll.spectra import amplitude_spectrum
+from roll.analysis.spectra import amplitude_spectrum
 
 __all__ = [
     "time_history_panels",
@@ -288,7 +288,7 @@ def fft_panels(datasets, labels, out, thesis_figure: str, caption: str,
                t_window=None, ncols: int = 2):
     """FFT amplitude spectrum of ``q`` against ``omega/omega_n`` (e.g. Fig. 3.6).
 
-    The spectrum (:func:`roll.spectra.amplitude_spectrum`, Hann window, mean
+    The spectrum (:func:`roll.analysis.spectra.amplitude_spectrum`, Hann window, mean
     removed) is taken over ``t_window`` - pass the steady-state part - and
     the finite samples before any capsize.  Linear axes, ``0 <= omega <= 3``;
     a dotted line marks the excitation frequency ``nu``.

@@ -4,13 +4,13 @@
 response regime - with the initial condition where it gives one - quoted from
 the text.  :func:`check_claims` classifies, for each claim, the stated initial
 condition (if any) and a seeded sample of the grazing-orbit domain
-(:func:`roll.mappers.bifurcation.grazing_sample`) with
-:func:`roll.classify.classify_batch`, and returns a dataset; :func:`claims_table`
+(:func:`roll.mapping.bifurcation.grazing_sample`) with
+:func:`roll.analysis.classify.classify_batch`, and returns a dataset; :func:`claims_table`
 turns it into the rows of ``results/tables/regimes.csv``: the regimes found and
 whether the thesis's regime occurs (at the stated initial condition, in the
 sample, or both).
 
-A claim's ``regime`` is a name of :data:`roll.classify.REGIMES`, or ``periodic``
+A claim's ``regime`` is a name of :data:`roll.analysis.classify.REGIMES`, or ``periodic``
 (any period-k response, for "periodic motion").  ``period`` and
 ``impacts_per_cycle`` (impacts per ``period`` forcing periods) are given where
 the thesis states them, e.g. "period-four ... one impact per two excitation
@@ -28,7 +28,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from roll.classify import (
+from roll.analysis.classify import (
     PERIODIC_REGIMES,
     REGIMES,
     TRANSIENT_KINDS,
@@ -36,9 +36,9 @@ from roll.classify import (
     classify_batch,
 )
 from roll.io import flag_attrs
-from roll.mappers.bifurcation import grazing_sample
+from roll.mapping.bifurcation import grazing_sample
 from roll.params import Numerics, ParameterError, RollParams
-from roll.regimes import CLAIM_REGIMES, regime_matches
+from roll.analysis.regimes import CLAIM_REGIMES, regime_matches
 
 __all__ = ["Claim", "THESIS_CLAIMS", "CLAIM_REGIMES", "check_claims", "claims_table",
            "table_csv", "write_table", "TABLE_COLUMNS", "regime_matches"]
@@ -264,7 +264,7 @@ def check_claims(physics: RollParams, claims=THESIS_CLAIMS, n_ic: int = 32, seed
         },
         coords={
             "claim": ("claim", np.arange(len(claims), dtype=np.int32),
-                      {"units": "1", "long_name": "claim index (roll.regime_table.THESIS_CLAIMS)"}),
+                      {"units": "1", "long_name": "claim index (roll.replication.regime_table.THESIS_CLAIMS)"}),
             "ic": ("ic", np.arange(m, dtype=np.int32), {
                 "units": "1", "long_name": "0: the thesis's initial condition; >= 1: grazing sample"}),
             "z0": ("ic", np.concatenate([[np.nan], z0s]), {

@@ -5,7 +5,7 @@ key holds its default) is::
 
     bifurcation:
       n_ic, seed, n_samples, threads      # shared by every diagram
-      classifier: {...}                   # roll.classify.ClassifySettings overrides
+      classifier: {...}                   # roll.analysis.classify.ClassifySettings overrides
       diagrams:
         fig3_10: {thesis, model, e, sweep: a | nu, nu | a, start, stop, step}
       table: {n_ic, seed}                 # results/tables/regimes.csv
@@ -41,7 +41,7 @@ def diagram_params(entry: Mapping, physics: Mapping) -> tuple[RollParams, str]:
 
 def sweep_values(entry: Mapping) -> list[float]:
     """``start, start + step, ...`` to ``stop`` inclusive, as plain floats rounded to
-    12 decimals (same rule as :func:`roll.mappers.bifurcation.sweep_values`)."""
+    12 decimals (same rule as :func:`roll.mapping.bifurcation.sweep_values`)."""
     start, stop, step = float(entry["start"]), float(entry["stop"]), float(entry["step"])
     if not step > 0:
         raise ParameterError(f"step = {step} is out of range: allowed (0, 10]", "step")
@@ -54,7 +54,7 @@ def sweep_values(entry: Mapping) -> list[float]:
 
 
 def _settings(block: Mapping):
-    from roll.classify import ClassifySettings  # noqa: PLC0415 - no numba at import time
+    from roll.analysis.classify import ClassifySettings  # noqa: PLC0415 - no numba at import time
 
     return ClassifySettings.from_mapping(block.get("classifier") or {})
 
@@ -77,7 +77,7 @@ def check_block(block: Mapping, physics: Mapping) -> None:
 
 
 def sweep_arguments(entry: Mapping, block: Mapping, physics: Mapping, numerics: Mapping) -> dict:
-    """Keyword arguments of :func:`roll.mappers.bifurcation.bifurcation_sweep` (all but
+    """Keyword arguments of :func:`roll.mapping.bifurcation.bifurcation_sweep` (all but
     ``threads``)."""
     from roll.params import Numerics  # noqa: PLC0415
 
@@ -92,7 +92,7 @@ def sweep_arguments(entry: Mapping, block: Mapping, physics: Mapping, numerics: 
 
 
 def claims_arguments(block: Mapping, physics: Mapping, numerics: Mapping) -> dict:
-    """Keyword arguments of :func:`roll.regime_table.check_claims` (all but ``threads``)."""
+    """Keyword arguments of :func:`roll.replication.regime_table.check_claims` (all but ``threads``)."""
     from roll.params import Numerics  # noqa: PLC0415
 
     table = block["table"]

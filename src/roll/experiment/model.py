@@ -30,7 +30,7 @@ t_n = n h aligned with the principal wave period (h = 2 pi / Omega_1 / N).  Ever
 switching surface (barrier, phi' = 0, capsize at +-phi_c) is linear in the native
 state; crossings are located by Brent's method on the RK4 substep (|g| <= 1e-13),
 grazing crossings inside a step from the cubic Hermite interpolant of g, exactly
-as in :mod:`roll.integrate`.
+as in :mod:`roll.integrate.kernel`.
 
 Dry friction (stick-slip).  At phi' = 0 the body is at rest and the applied moment
 M(t) = -Gamma(phi) + xi(t) is compared with N_eff: if |M| <= N_eff it *sticks*
@@ -54,7 +54,7 @@ import numpy as np
 import xarray as xr
 from numba import njit
 
-from roll.integrate import _hermite_extremum  # the same cubic Hermite test
+from roll.integrate.kernel import _hermite_extremum  # the same cubic Hermite test
 from roll.params import ParameterError
 
 __all__ = [

@@ -33,7 +33,7 @@ from collections.abc import Callable, Mapping, Sequence
 import numpy as np
 
 from roll.params import Numerics, ParameterError, RollParams, check_periods
-from roll.regimes import check_target
+from roll.analysis.regimes import check_target
 
 __all__ = [
     "RESPONSE_KINDS",
@@ -184,7 +184,7 @@ def initial_condition(params: RollParams, z0: float, dz0: float) -> tuple[float,
 
     Raises :class:`~roll.params.ParameterError` unless ``0 <= z0 < q_capsize - qi``
     (the state must lie between the barrier and the capsize angle) and
-    ``|z0'| <= 10``, the bounds :func:`roll.simulate.check_initial_condition`
+    ``|z0'| <= 10``, the bounds :func:`roll.integrate.trajectory.check_initial_condition`
     enforces at run time.
     """
     for name, v in (("z0", z0), ("dz0", dz0)):
@@ -201,7 +201,7 @@ def initial_condition(params: RollParams, z0: float, dz0: float) -> tuple[float,
 
 
 def case_arguments(case: Mapping) -> tuple[RollParams, float, float, int, Numerics]:
-    """Positional arguments of :func:`roll.simulate.simulate` for ``case``:
+    """Positional arguments of :func:`roll.integrate.trajectory.simulate` for ``case``:
     ``(params, q0, dq0, periods, numerics)``; every value is range-checked.
     (For a searched case, use :func:`search_arguments`.)"""
     params = RollParams(**{k: case[k] for k in RollParams.field_names()})
@@ -286,7 +286,7 @@ def steady_state(ds, transient: int):
     Keeps the dense series from ``tau = transient T``, the stroboscopic samples
     with ``period >= transient`` and the impacts after ``transient T``, and sets
     the ``transient`` attribute.  ``ds`` is a dataset of
-    :func:`roll.simulate.trajectory_dataset` (possibly with a transient already
+    :func:`roll.integrate.trajectory.trajectory_dataset` (possibly with a transient already
     dropped, which must not exceed ``transient``).
     """
     transient = int(transient)

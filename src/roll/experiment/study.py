@@ -11,7 +11,7 @@ holds
    identification eqs. 5.19-5.21 and the restoring coefficients from the roots of
    eq. 5.22.  :func:`identification_table` sets every computed value beside the
    thesis's printed one.
-2. **Predictions** with the dimensional model :mod:`roll.models.experiment`:
+2. **Predictions** with the dimensional model :mod:`roll.experiment.model`:
    :func:`calibrate_wave_amplitude` finds the principal wave amplitude for which
    the free response at N_m = 2.4 rad/s spans the reported range;
    :func:`predict_responses` runs every barrier angle at one motor speed and one
@@ -30,7 +30,7 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from roll.models.experiment import (
+from roll.experiment.model import (
     STATUS_MEANINGS,
     ExperimentParams,
     WaveExcitation,
@@ -817,7 +817,7 @@ def scalogram(t, phi, dt: float = 0.02, scales: Sequence[int] = (1, 128)
 
     The record is resampled by cubic interpolation and its mean removed.  Returns
     (time, scales, pseudo-period in s of each scale, |coefficients|)."""
-    from roll.spectra import morlet_scalogram  # noqa: PLC0415 - keeps pywt optional here
+    from roll.analysis.spectra import morlet_scalogram  # noqa: PLC0415 - keeps pywt optional here
 
     check_range("dt", dt, 0.0, 10.0, lo_open=True)
     s0, s1 = int(scales[0]), int(scales[1])

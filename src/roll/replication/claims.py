@@ -79,9 +79,9 @@ def _vanishing_angle(args, files, done):
 
 def _threshold(which):
     def f(args, files, done):
-        from roll.mappers.basins import erosion_thresholds
+        from roll.mapping.basins import erosion_thresholds
 
-        from roll.mappers.basins import erosion_recovery
+        from roll.mapping.basins import erosion_recovery
 
         ds = _ds(args, files)
         a, sf = ds.a.values, ds.stability_fraction.values

@@ -12,7 +12,7 @@ with a fixed window and a tight tolerance passes k = 7 or 8 before it passes
 k = 1.  Hence, for every trajectory,
 
 1. **bulk transient**: ``settle_min`` periods from the initial condition
-   (:func:`roll.batch.run_batch`, the fast lane kernel);
+   (:func:`roll.integrate.batch.run_batch`, the fast lane kernel);
 2. **adaptive settling**: further chunks of ``chunk`` periods until the
    stroboscopic points stop converging, at most ``settle_max`` periods in all.
    After each chunk the recurrence residuals
@@ -79,7 +79,7 @@ measured in a state that stays continuous through impacts:
   continuous v, and v is also continuous at turning points (v = 0 there).  For
   ``rk`` the unfolding sign is the parity of the number of impacts.
 
-The settling chunks restart :func:`roll.batch.run_batch` from the physical state
+The settling chunks restart :func:`roll.integrate.batch.run_batch` from the physical state
 (q, q') at the chunk end; this continues the same physical trajectory (the
 native representation may come out mirrored, z -> -z, which the dynamics does
 not see) up to round-off in the coordinate change.  The final run (step 3) is one
@@ -93,8 +93,8 @@ from dataclasses import asdict, dataclass, fields
 import numpy as np
 from numba import njit, prange
 
-from roll.batch import run_batch, set_threads
-from roll.integrate import (
+from roll.integrate.batch import run_batch, set_threads
+from roll.integrate.kernel import (
     STATUS_CAPSIZED,
     STATUS_OK,
     STATUS_OVERFLOW,
@@ -103,8 +103,8 @@ from roll.integrate import (
     sine_table,
 )
 from roll.models import MODEL2, RK, to_physical
-from roll.params import P_NU, P_QI, Numerics, ParameterError, RollParams, _check, check_periods
-from roll.regimes import PERIODIC_REGIMES, REGIME_IDS, REGIMES
+from roll.params import P_NU, P_QI, Numerics, ParameterError, RollParams, check_range, check_periods
+from roll.analysis.regimes import PERIODIC_REGIMES, REGIME_IDS, REGIMES
 
 __all__ = [
     "REGIMES",
@@ -166,24 +166,24 @@ class ClassifySettings:
     seed: int = 12345  # seed of the 0-1 test's frequencies
 
     def __post_init__(self):
-        _check("k_max", self.k_max, 1, 256, integer=True)
-        _check("window", self.window, 4, 100000, integer=True)
-        _check("settle_min", self.settle_min, 1, 10_000_000, integer=True)
-        _check("chunk", self.chunk, 2, 1_000_000, integer=True)
-        _check("settle_max", self.settle_max, 1, 10_000_000, integer=True)
-        _check("conv_tol", self.conv_tol, 0.0, 1e-3, lo_open=True)
-        _check("loose_tol", self.loose_tol, 0.0, 0.5, lo_open=True)
-        _check("min_contraction", self.min_contraction, 0.0, 10.0, lo_open=True)
-        _check("transient_tol", self.transient_tol, 0.0, 1.0, lo_open=True)
-        _check("size_floor", self.size_floor, 0.0, 1.0, lo_open=True)
-        _check("plateau_chunks", self.plateau_chunks, 1, 1000, integer=True)
-        _check("max_rounds", self.max_rounds, 1, 100, integer=True)
-        _check("lyap_periods", self.lyap_periods, 2, 10_000_000, integer=True)
-        _check("lyap_renorm", self.lyap_renorm, 1, 1000, integer=True)
-        _check("lyap_d0", self.lyap_d0, 0.0, 1e-3, lo_open=True)
-        _check("chaos_threshold", self.chaos_threshold, 0.0, 10.0, lo_open=True)
-        _check("zero_one_c", self.zero_one_c, 1, 10000, integer=True)
-        _check("seed", self.seed, 0, 2**63 - 1, integer=True)
+        check_range("k_max", self.k_max, 1, 256, integer=True)
+        check_range("window", self.window, 4, 100000, integer=True)
+        check_range("settle_min", self.settle_min, 1, 10_000_000, integer=True)
+        check_range("chunk", self.chunk, 2, 1_000_000, integer=True)
+        check_range("settle_max", self.settle_max, 1, 10_000_000, integer=True)
+        check_range("conv_tol", self.conv_tol, 0.0, 1e-3, lo_open=True)
+        check_range("loose_tol", self.loose_tol, 0.0, 0.5, lo_open=True)
+        check_range("min_contraction", self.min_contraction, 0.0, 10.0, lo_open=True)
+        check_range("transient_tol", self.transient_tol, 0.0, 1.0, lo_open=True)
+        check_range("size_floor", self.size_floor, 0.0, 1.0, lo_open=True)
+        check_range("plateau_chunks", self.plateau_chunks, 1, 1000, integer=True)
+        check_range("max_rounds", self.max_rounds, 1, 100, integer=True)
+        check_range("lyap_periods", self.lyap_periods, 2, 10_000_000, integer=True)
+        check_range("lyap_renorm", self.lyap_renorm, 1, 1000, integer=True)
+        check_range("lyap_d0", self.lyap_d0, 0.0, 1e-3, lo_open=True)
+        check_range("chaos_threshold", self.chaos_threshold, 0.0, 10.0, lo_open=True)
+        check_range("zero_one_c", self.zero_one_c, 1, 10000, integer=True)
+        check_range("seed", self.seed, 0, 2**63 - 1, integer=True)
         if self.loose_tol < self.conv_tol:
             raise ParameterError(
                 f"loose_tol = {self.loose_tol} must be >= conv_tol = {self.conv_tol}", "loose_tol")
@@ -235,7 +235,7 @@ class Classification:
     converged: np.ndarray  # bool: passed the round-off test (not only "contracting")
     transient_kind: np.ndarray  # int8, TRANSIENT_KINDS
     transient_lyapunov: np.ndarray  # exponent of a non-converging transient (NaN if none)
-    status: np.ndarray  # int8: roll.integrate status of the last run
+    status: np.ndarray  # int8: roll.integrate.kernel status of the last run
     capsize_time: np.ndarray  # tau of capsize (NaN if safe)
     samples: np.ndarray  # (n, n_samples, 2) last stroboscopic (q, q') samples
     periods_total: np.ndarray  # every period integrated, settle + final runs
@@ -522,8 +522,8 @@ def lyapunov(params: RollParams, q0: float, dq0: float, periods: int,
     the halves are the exponents of the two halves of the run.
     """
     periods = check_periods("periods", periods, 2)
-    _check("renorm", renorm, 1, 1000, integer=True)
-    _check("d0", d0, 0.0, 1e-3, lo_open=True)
+    check_range("renorm", renorm, 1, 1000, integer=True)
+    check_range("d0", d0, 0.0, 1e-3, lo_open=True)
     q0a, dq0a = _check_ic(params, [q0], [dq0])
     strobe, _, res = _run_final(params, q0a, dq0a, periods, numerics, renorm, d0, 1)
     r = res[0]
@@ -703,7 +703,7 @@ def classify_batch(params: RollParams, q0, dq0, numerics: Numerics = Numerics(),
     s = settings
     if not isinstance(s, ClassifySettings):
         raise ParameterError("settings must be a ClassifySettings", "settings")
-    _check("n_samples", n_samples, 1, s.lyap_periods + 1, integer=True)
+    check_range("n_samples", n_samples, 1, s.lyap_periods + 1, integer=True)
     q0, dq0 = _check_ic(params, q0, dq0)
     n = q0.size
     L = s.lyap_periods

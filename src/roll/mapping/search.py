@@ -6,12 +6,12 @@ The thesis gives no initial conditions for its Chapter 3 response records
 documented rule that anyone can rerun:
 
 1. candidates: the seeded, space-filling sample of the grazing-orbit domain
-   H <= H_g of :func:`roll.mappers.bifurcation.grazing_sample` (the same sample
+   H <= H_g of :func:`roll.mapping.bifurcation.grazing_sample` (the same sample
    the bifurcation diagrams use), in sample order;
-2. every candidate is classified by :func:`roll.classify.classify_batch`
+2. every candidate is classified by :func:`roll.analysis.classify.classify_batch`
    (adaptive settling, period test, Lyapunov exponent, 0-1 test);
 3. the chosen candidate is the **first** one, in sample order, whose regime
-   matches the target (:func:`roll.regime_table.regime_matches`: the regime name,
+   matches the target (:func:`roll.replication.regime_table.regime_matches`: the regime name,
    and the period k and impacts per k periods where the target states them);
 4. if none matches, the search says so (``found = 0``) and the first bounded
    candidate (not rollover, not unresolved) is shown instead - never a forced one;
@@ -32,19 +32,19 @@ from collections.abc import Mapping
 import numpy as np
 import xarray as xr
 
-from roll.classify import ClassifySettings, classify_batch
+from roll.analysis.classify import ClassifySettings, classify_batch
 from roll.io import flag_attrs
-from roll.mappers.bifurcation import grazing_sample
+from roll.mapping.bifurcation import grazing_sample
 from roll.params import Numerics, ParameterError, RollParams, check_periods
-from roll.regimes import REGIMES, check_target, describe_regime, regime_matches, target_text
-from roll.simulate import simulate, trajectory_dataset
+from roll.analysis.regimes import REGIMES, check_target, describe_regime, regime_matches, target_text
+from roll.integrate.trajectory import simulate, trajectory_dataset
 
 __all__ = ["search_initial_condition", "search_arguments", "panel_dataset", "panel_arguments",
            "search_table", "write_search_table", "TABLE_COLUMNS"]
 
 def search_arguments(case: Mapping) -> dict:
     """Keyword arguments of :func:`search_initial_condition` for a searched case of
-    :func:`roll.figures.figure_cases` (``params``, ``target``, ``n_ic``, ``seed``,
+    :func:`roll.pipeline.figures.figure_cases` (``params``, ``target``, ``n_ic``, ``seed``,
     ``numerics``, ``settings``); every value is range-checked, errors name the key."""
     params = RollParams(**{k: case[k] for k in RollParams.field_names()})
     target = check_target(case["search"])
@@ -136,7 +136,7 @@ def panel_dataset(params: RollParams, search: xr.Dataset, periods: int,
     """The record drawn for a searched panel: the chosen initial condition is
     integrated for its ``settle_periods`` (no dense output), then for ``periods``
     more, continued exactly from the settled native state; returns the
-    :func:`roll.simulate.trajectory_dataset` of that record (its tau = 0 is
+    :func:`roll.integrate.trajectory.trajectory_dataset` of that record (its tau = 0 is
     tau = settle T of the run) with the search outcome in its attributes."""
     periods = check_periods("periods", periods, 1)
     z0, dz0 = float(search.attrs["z0"]), float(search.attrs["dz0"])

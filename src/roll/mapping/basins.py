@@ -10,9 +10,9 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from roll.attractors import LABEL_CAPSIZED, LABEL_OUTSIDE, label_attractors
-from roll.batch import run_batch
-from roll.integrate import STATUS_MEANINGS
+from roll.mapping.attractors import LABEL_CAPSIZED, LABEL_OUTSIDE, label_attractors
+from roll.integrate.batch import run_batch
+from roll.integrate.kernel import STATUS_MEANINGS
 from roll.params import Numerics, ParameterError, RollParams, check_periods
 from roll.physics import grazing_energy, potential
 

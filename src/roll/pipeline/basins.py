@@ -26,7 +26,7 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from roll.figures import format_number
+from roll.pipeline.figures import format_number
 from roll.params import Numerics, ParameterError, RollParams
 
 BASIN_KINDS = ("grid", "basins", "stability_fraction", "stability_boundary", "convergence")
@@ -184,7 +184,7 @@ def boundary_models(entry: Mapping, maps_by_name: Mapping) -> list[dict]:
 def thresholds_rows(sf_by_name: Mapping, maps_by_name: Mapping) -> list[dict]:
     """Rows of results/tables/basin_thresholds.csv: per model, e and nu the
     erosion-onset and full-erosion amplitudes and the a-grid resolution."""
-    from roll.mappers.basins import erosion_recovery, erosion_thresholds
+    from roll.mapping.basins import erosion_recovery, erosion_thresholds
 
     rows = []
     for name in sorted(sf_by_name):
@@ -222,7 +222,7 @@ def draw_figure(entry: Mapping, paths, physics: Mapping, out, caption: str):
     kind, thesis = entry["kind"], entry["thesis"]
     data = _by_name(paths)
     if kind == "grid":
-        from roll.mappers.basins import basin_grid
+        from roll.mapping.basins import basin_grid
 
         P = params({"model": "elastic", "e": 1.0, "nu": 1.0, "a": 0.0}, physics)
         z0, dz0, inside = basin_grid(P, entry["n"])

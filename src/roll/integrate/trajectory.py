@@ -6,7 +6,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import xarray as xr
 
-from roll.integrate import (
+from roll.integrate.kernel import (
     STATUS_CAPSIZED,
     STATUS_MEANINGS,
     initial_state,

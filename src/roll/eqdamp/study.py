@@ -428,7 +428,7 @@ def run_params(physics: Mapping | None, model: str, qi: float, nu: float, a: flo
 
 
 def _simulate(params, z0, dz0, periods, numerics):
-    from roll.simulate import simulate  # noqa: PLC0415 - keeps the config layer light
+    from roll.integrate.trajectory import simulate  # noqa: PLC0415 - keeps the config layer light
 
     q0 = params.qi + z0
     return simulate(params, q0, dz0, periods, numerics, dense=True)

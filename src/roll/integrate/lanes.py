@@ -3,7 +3,7 @@
 All lanes of a block share the forcing phase (the step index modulo N), so the
 stage values of sin(nu tau) are scalars read once from the table and the RK4
 stage arithmetic runs as a vectorisable loop over lanes (the *fast path*).  A
-lane goes through the scalar event-handling step :func:`roll.integrate._advance_step`
+lane goes through the scalar event-handling step :func:`roll.integrate.kernel._advance_step`
 (the *slow path*) whenever the scalar kernel's own candidate test
 (:func:`_exact_candidate`) says an event could happen in the step.  Two cheaper
 tests, each a superset of it, pick the lanes to test: a branch-free screen in the
@@ -38,7 +38,7 @@ from numba.cpython.unsafe.numbers import trailing_zeros
 from numba.extending import intrinsic
 
 from roll import models as M
-from roll.integrate import (
+from roll.integrate.kernel import (
     F_K0, F_K1, F_TEND, F_X0, F_X1, I_MODE, I_NIMP, I_NSTICK, I_STATUS, I_STUCK,
     STATUS_OK, _advance_step, _hermite_extremum, _rk4, _surface_coeffs, _surface_values,
     init_state, initial_state,
@@ -174,7 +174,7 @@ def _maybe_candidate(model, mode, ns, x0, x1, y0, y1, k0, k1, e0, e1, H, p):
     It is the exact test with the cubic Hermite minimum replaced by a bound: with
     d0 < 0 < d1 the Hermite basis gives g(t) >= min(g0, g1) - (4/27)(|d0| + |d1|)
     on [0, 1], and the rounding error of evaluating the cubic in
-    :func:`roll.integrate._hermite_extremum` is below 1e-13 (|g0| + |g1| + |d0| +
+    :func:`roll.integrate.kernel._hermite_extremum` is below 1e-13 (|g0| + |g1| + |d0| +
     |d1|), so where min(g0, g1) > (|d0| + |d1|) / 4 + 1e-12 (|g0| + |g1|) the
     computed minimum is positive and the exact test is false.  This rejects the
     turning points of q far from both surfaces (screened, as the screen only

@@ -2,7 +2,7 @@
 
 Two kernels give bit-identical results:
 
-* ``lanes`` (default): lockstep lanes (:mod:`roll.lanes`), blocks of trajectories
+* ``lanes`` (default): lockstep lanes (:mod:`roll.integrate.lanes`), blocks of trajectories
   spread over threads with ``prange``;
 * ``scalar``: one trajectory per ``prange`` iteration through the plain scalar
   kernel - the reference the fast kernel is checked against.
@@ -19,8 +19,8 @@ import numba
 import numpy as np
 from numba import njit, prange
 
-from roll.integrate import initial_state, integrate_kernel, sine_table
-from roll.lanes import lanes_kernel
+from roll.integrate.kernel import initial_state, integrate_kernel, sine_table
+from roll.integrate.lanes import lanes_kernel
 from roll.params import P_NU, Numerics, ParameterError, RollParams, check_periods
 
 
@@ -58,7 +58,7 @@ def _batch_kernel(model, p, q0s, dq0s, n_steps, N, table, max_events, keep,
 
 @dataclass
 class BatchResult:
-    status: np.ndarray  # int8, see roll.integrate.STATUS_MEANINGS
+    status: np.ndarray  # int8, see roll.integrate.kernel.STATUS_MEANINGS
     tau_end: np.ndarray  # capsize time where status == capsized, else end of run
     n_impacts: np.ndarray
     n_sticks: np.ndarray

@@ -4,8 +4,8 @@ regime of every trajectory (thesis Figs. 3.10, 3.16, 3.22, 3.25, 4.12, 4.14, 4.1
 
 For every value of the control parameter (``a`` or ``nu``) the same seeded,
 space-filling sample of initial conditions inside the grazing orbit
-(:func:`grazing_sample`) is classified by :func:`roll.classify.classify_batch`
-(bulk integration by :func:`roll.batch.run_batch`, adaptive settling, a final run
+(:func:`grazing_sample`) is classified by :func:`roll.analysis.classify.classify_batch`
+(bulk integration by :func:`roll.integrate.batch.run_batch`, adaptive settling, a final run
 with the Lyapunov exponent and the 0-1 test); the last ``n_samples`` stroboscopic
 samples q(kT) of each trajectory are kept for the diagram.  Every value is
 computed independently, so a sweep split into pieces and concatenated along the
@@ -18,10 +18,10 @@ import math
 import numpy as np
 import xarray as xr
 
-from roll.classify import REGIMES, TRANSIENT_KINDS, ClassifySettings, classify_batch
-from roll.integrate import STATUS_MEANINGS
+from roll.analysis.classify import REGIMES, TRANSIENT_KINDS, ClassifySettings, classify_batch
+from roll.integrate.kernel import STATUS_MEANINGS
 from roll.io import flag_attrs
-from roll.params import Numerics, ParameterError, RollParams, _check, check_periods
+from roll.params import Numerics, ParameterError, RollParams, check_range, check_periods
 from roll.physics import grazing_energy, potential
 
 __all__ = ["SWEEP_PARAMETERS", "grazing_sample", "bifurcation_sweep", "regime_counts", "onset"]
@@ -57,7 +57,7 @@ def grazing_sample(params: RollParams, n: int, seed: int = 0) -> tuple[np.ndarra
     reproducible: the same (qi, c3, c5, n, seed) always give the same points.
     """
     n = check_periods("n_ic", n, 1, 100000)
-    _check("seed", seed, 0, 2**32 - 1, integer=True)
+    check_range("seed", seed, 0, 2**32 - 1, integer=True)
     hg = grazing_energy(params.qi, params.c3, params.c5)
     vmax = math.sqrt(2.0 * hg)
     shift = np.random.default_rng(int(seed)).random(2)
@@ -85,7 +85,7 @@ def bifurcation_sweep(params: RollParams, parameter: str, values, n_ic: int = 32
 
     Returns a dataset with dimensions (parameter, ic, sample): stroboscopic
     ``q``/``dq`` samples after settling, and per trajectory ``regime`` (flag
-    variable, :data:`roll.classify.REGIMES`), ``period``, ``impacts_per_cycle``,
+    variable, :data:`roll.analysis.classify.REGIMES`), ``period``, ``impacts_per_cycle``,
     ``impacts_per_period``, ``lyapunov``, ``zero_one`` and the settling record;
     per value ``regime_count`` and ``rollover_fraction``.
     """

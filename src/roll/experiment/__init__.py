@@ -1,0 +1,1 @@
+"""Thesis chapter 5: the experimental model, its identification and predictions."""

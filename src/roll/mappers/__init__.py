@@ -1,1 +1,0 @@
-"""Mappers: from grids of initial conditions to labelled maps (basins) and sweeps."""

@@ -1,0 +1,1 @@
+"""The replication layer: the claims registry and the regime claims of the thesis."""
