@@ -2,9 +2,12 @@
 
     snakemake -j2 all                                  # every figure of config/config.yaml
     snakemake -j2 all --configfile config/smoke.yaml   # tiny grids
+    snakemake -j2 basins                               # one stage alone (collect.smk)
     snakemake --report results/report.html             # figures with thesis captions
 
-Targets are derived from the `figures` of the config; see workflow/rules/common.smk.
+One file per stage in workflow/rules/ (common.smk first, collect.smk with one
+target rule per stage last); each stage derives its targets from its config
+section through roll.pipeline.<stage>; rule all collects them all.
 """
 from snakemake.utils import min_version
 
@@ -20,15 +23,13 @@ report: "workflow/report/workflow.rst"
 include: "workflow/rules/common.smk"
 include: "workflow/rules/kernels.smk"
 include: "workflow/rules/unperturbed.smk"
-include: "workflow/rules/simulate.smk"
-include: "workflow/rules/figures.smk"
-include: "workflow/rules/common_basins.smk"
+include: "workflow/rules/responses.smk"
 include: "workflow/rules/basins.smk"
-include: "workflow/rules/experiment.smk"
-include: "workflow/rules/eqdamp.smk"
 include: "workflow/rules/bifurcation.smk"
-include: "workflow/rules/common_report.smk"
+include: "workflow/rules/eqdamp.smk"
+include: "workflow/rules/experiment.smk"
 include: "workflow/rules/report.smk"
+include: "workflow/rules/collect.smk"
 
 
 localrules:
@@ -36,14 +37,13 @@ localrules:
 
 
 rule all:
-    """Every figure listed in the config, and its caption."""
+    """Every figure, table and dataset of the config, and the claims report."""
     input:
-        figure_targets(),
-        caption_files(),
-        basin_extra_targets(),
-        experiment_targets(),
-        eqdamp_targets(),
-        bifurcation_targets(),
-        search_targets(),
-        rules.claims.output,
+        UNPERTURBED_TARGETS,
+        RESPONSE_TARGETS,
+        BASIN_TARGETS,
+        BIFURCATION_TARGETS,
+        EQDAMP_TARGETS,
+        EXPERIMENT_TARGETS,
+        REPORT_TARGETS,
     default_target: True

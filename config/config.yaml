@@ -376,7 +376,7 @@ experiment:
     c2: -0.0296
     phi_capsize_deg: 82.0
     v_stick: 1.0e-6
-    formulation: ivanov
+    formulation: model2
   excitation:
     alpha0: 1.0
     g: 9.81

@@ -2,7 +2,7 @@
 # (`snakemake -j2 --configfile config/paper.yaml`).
 # Snakemake merges this file over config/config.yaml key by key (lists are
 # replaced), so only what differs is written here; every figure of config.yaml
-# must be listed (tests/test_workflow.py checks it).
+# must be listed (tests/workflow/test_workflow.py checks it).
 
 numerics:
   steps_per_period: 256

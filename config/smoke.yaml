@@ -3,13 +3,13 @@
 # (`snakemake -j2 all --configfile config/smoke.yaml`, about 3 minutes on 2 cores).
 # Snakemake merges this file over config/config.yaml key by key (lists are
 # replaced), so only what differs is written here; every figure of config.yaml
-# must be listed so that none runs at full size (tests/test_workflow.py checks it).
+# must be listed so that none runs at full size (tests/workflow/test_workflow.py checks it).
 
 numerics:
   steps_per_period: 64
 
 basins:
-  # chunks: 1: each S_f sweep and integrity chart is one job (rules sf_sweep /
+  # chunks: 1: each S_f sweep and integrity chart is one job (rules basin_sweep_sf /
   # map_sweep), with nothing to gather - fewer job start-ups.  Chunking never changes
   # the data: the goldens made with 2 chunks, then with 1 chunk and a gather job, and
   # then with one job equalled each other in every variable and coordinate at zero

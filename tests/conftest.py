@@ -1,5 +1,5 @@
 """Shared test set-up: src/ on the path, and the smoke workflow run used by
-tests/test_workflow.py and tests/test_golden.py (one run per session)."""
+tests/workflow/test_workflow.py and tests/workflow/test_golden.py (one run per session)."""
 import os
 import re
 import shutil

@@ -220,3 +220,27 @@ def test_flag_attrs_written(tmp_path):
     back = io.read_netcdf(io.write_netcdf(ds, tmp_path / "f.nc"))
     assert back["regime"].attrs["flag_meanings"] == "bounded capsized"
     np.testing.assert_array_equal(back["regime"].attrs["flag_values"], [0, 1])
+
+
+def test_atomic_write_leaves_nothing_on_error(tmp_path):
+    def broken(tmp):
+        with open(tmp, "w") as fh:
+            fh.write("partial")
+        raise RuntimeError("boom")
+
+    with pytest.raises(RuntimeError):
+        io.atomic_write(tmp_path / "sub" / "x.txt", broken)
+    assert _listing(tmp_path / "sub") == []
+    out = io.atomic_write(tmp_path / "sub" / "x.txt", lambda tmp: open(tmp, "w").write("ok"))
+    assert out.read_text() == "ok" and _listing(tmp_path / "sub") == ["x.txt"]
+    umask = os.umask(0)
+    os.umask(umask)
+    assert out.stat().st_mode & 0o777 == 0o666 & ~umask  # not mkstemp's 0600
+
+
+def test_write_csv(tmp_path):
+    rows = [{"a": 1, "b": 0.5}, {"a": 2, "b": float("nan")}]
+    out = io.write_csv(tmp_path / "t.csv", rows, ["a", "b"],
+                       lambda v: "" if isinstance(v, float) and v != v else v)
+    assert out.read_bytes() == b"a,b\n1,0.5\n2,\n"
+    assert io.csv_text(rows[:1], ["a", "b"]) == "a,b\n1,0.5\n"

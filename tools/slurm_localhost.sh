@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # A one-node SLURM cluster on localhost, with accounting, for the opt-in
-# integration test tests/test_slurm.py (pytest -m slurm tests/test_slurm.py).
+# integration test tests/workflow/test_slurm.py (pytest -m slurm tests/workflow/test_slurm.py).
 #
 # Usage (as root; Debian/Ubuntu):
 #   bash tools/slurm_localhost.sh [start]   # install if missing, configure, start, wait

@@ -23,7 +23,7 @@ import time
 import numpy as np
 
 from roll.integrate.batch import DEFAULT_LANE_WIDTH, run_batch
-from roll.mapping.basins import basin_grid
+from roll.mapping.sampling import basin_grid
 from roll.params import MODELS, Numerics, RollParams
 
 
@@ -38,7 +38,7 @@ def scipy_dop853(params: RollParams, q0, dq0, periods: int) -> tuple[float, np.n
     from scipy.integrate import solve_ivp
 
     P = params
-    r = -1.0 if P.model in ("elastic", "eqdamp") else -P.restitution
+    r = -P.restitution
     zeta = P.zeta_effective
 
     def f(t, y):
@@ -77,6 +77,7 @@ def scipy_dop853(params: RollParams, q0, dq0, periods: int) -> tuple[float, np.n
 
 
 def main(argv=None) -> int:
+    """Run the benchmark (command line in ``argv``); prints, returns 0."""
     ap = argparse.ArgumentParser(prog="python -m roll.bench", description=__doc__.split("\n\n")[0])
     ap.add_argument("--n", type=int, default=50, help="grid points per axis (default 50)")
     ap.add_argument("--periods", type=int, default=100, help="forcing periods (default 100)")

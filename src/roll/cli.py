@@ -55,6 +55,7 @@ def _physics_args(p: argparse.ArgumentParser) -> None:
 
 
 def build_parser() -> argparse.ArgumentParser:
+    """The ``roll`` argument parser: subcommands ``simulate`` and ``basin``."""
     parser = argparse.ArgumentParser(prog="roll", description=__doc__.split("\n\n")[0])
     sub = parser.add_subparsers(dest="command", required=True)
     sim = sub.add_parser("simulate", help="integrate one trajectory and write a NetCDF time series")
@@ -88,6 +89,8 @@ def _check_out(path: str) -> None:
 
 
 def main(argv=None) -> int:
+    """Run the ``roll`` command line on ``argv``; returns the exit status (2 for a bad
+    value, naming the option)."""
     parser = build_parser()
     args = parser.parse_args(argv)
     try:

@@ -15,7 +15,6 @@ hand.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from pathlib import Path
 
 import numpy as np
 import xarray as xr
@@ -28,11 +27,13 @@ DEFAULT_ATOL = 1e-12
 
 
 def load_manifest(path) -> dict:
+    """The golden manifest (``tests/golden/manifest.yaml``) at ``path`` as a dict."""
     with open(path, encoding="utf-8") as fh:
         return yaml.safe_load(fh)
 
 
-def _attrs(attrs: Mapping) -> dict:
+def _comparable_attrs(attrs: Mapping) -> dict:
+    """``attrs`` without the provenance keys (which legitimately differ between runs)."""
     return {k: v for k, v in attrs.items() if k not in PROVENANCE_KEYS}
 
 
@@ -69,7 +70,7 @@ def compare(actual: xr.Dataset, expected: xr.Dataset, spec: Mapping | None = Non
         if name not in actual.coords or not _same_values(actual[name].values,
                                                          expected[name].values):
             problems.append(f"coordinate {name} differs")
-    ga, ge = _attrs(actual.attrs), _attrs(expected.attrs)
+    ga, ge = _comparable_attrs(actual.attrs), _comparable_attrs(expected.attrs)
     for key in sorted(set(ga) | set(ge)):
         if key not in ga or key not in ge or not _same_attr(ga[key], ge[key]):
             problems.append(f"attribute {key}: {ga.get(key)!r} vs {ge.get(key)!r}")
@@ -113,7 +114,3 @@ def compare_file(actual_path, golden_path, spec: Mapping | None = None) -> None:
     from roll.io import read_netcdf
 
     compare(read_netcdf(actual_path), read_netcdf(golden_path), spec)
-
-
-def golden_dir() -> Path:
-    return Path(__file__).resolve().parents[2] / "tests" / "golden"

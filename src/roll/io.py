@@ -1,6 +1,10 @@
-"""NetCDF output for :mod:`roll`: CF-style attributes, provenance, atomic writes.
+"""Output for :mod:`roll`: CF-style NetCDF with provenance, CSV tables, atomic writes.
 
-Every result the pipeline stores goes through :func:`write_netcdf`, which
+Every file the pipeline writes goes through :func:`atomic_write` (a hidden
+temporary file in the target directory, fsynced, then renamed over the final
+name with :func:`os.replace`): NetCDF datasets (:func:`write_netcdf`), CSV tables
+(:func:`write_csv`), text (:func:`atomic_text`) and figures
+(:func:`roll.plots.style.save`).  Every dataset goes through :func:`write_netcdf`, which
 
 * insists that each data variable and coordinate carries ``units`` and
   ``long_name`` (all thesis quantities are nondimensional, so ``units="1"`` is
@@ -10,9 +14,8 @@ Every result the pipeline stores goes through :func:`write_netcdf`, which
   the canonical JSON of the inputs that produced the file,
 * converts types netCDF cannot store (bool variables -> ``int8``; bool, None,
   dict and list attributes -> int / ``"none"`` / JSON strings),
-* writes to a hidden temporary file in the target directory, fsyncs it and
-  renames it over the final name with :func:`os.replace`, so that a reader (or
-  Snakemake) never sees a truncated file under the final name.
+* writes atomically, so that a reader (or Snakemake) never sees a truncated
+  file under the final name.
 
 Numeric data are written losslessly (zlib level 4), so identical inputs give
 bit-identical data variables; everything that legitimately differs between
@@ -21,6 +24,7 @@ golden-file comparisons should ignore.
 """
 from __future__ import annotations
 
+import csv
 import datetime as _dt
 import hashlib
 import importlib.metadata
@@ -30,7 +34,8 @@ import platform as _platform
 import subprocess
 import sys
 import tempfile
-from collections.abc import Mapping
+from collections.abc import Callable, Iterable, Mapping, Sequence
+from io import StringIO
 from pathlib import Path
 from typing import Any
 
@@ -43,10 +48,16 @@ __all__ = [
     "canonical_json",
     "input_hash",
     "provenance_attrs",
+    "var_attrs",
     "set_var_attrs",
     "flag_attrs",
+    "atomic_write",
+    "atomic_text",
+    "csv_text",
+    "write_csv",
     "write_netcdf",
     "read_netcdf",
+    "gather_netcdf",
 ]
 
 CONVENTIONS = "CF-1.10"
@@ -308,6 +319,36 @@ def _fsync_path(path: str | os.PathLike, directory: bool = False) -> None:
         os.close(fd)
 
 
+def atomic_write(path: str | os.PathLike, write: Callable[[str], Any]) -> Path:
+    """Write a file atomically: the one atomic writer of :mod:`roll`.
+
+    ``write(tmp)`` writes the whole content to the file name ``tmp``, a hidden
+    ``.<name>.<random>.tmp`` in the directory of ``path`` (created if needed).  It is
+    given normal permissions, fsynced and renamed over ``path``; on any error it is
+    removed and the exception re-raised, so ``path`` is either the complete new file
+    or untouched.  Returns ``path`` as a :class:`~pathlib.Path`.
+    """
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp_name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    os.close(fd)
+    try:
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp_name, 0o666 & ~umask)  # mkstemp creates 0600; use normal permissions
+        write(tmp_name)
+        _fsync_path(tmp_name)
+        os.replace(tmp_name, path)
+    except BaseException:
+        try:
+            os.remove(tmp_name)
+        except FileNotFoundError:
+            pass
+        raise
+    _fsync_path(path.parent, directory=True)
+    return path
+
+
 def write_netcdf(ds: xr.Dataset, path: str | os.PathLike, inputs: dict | None = None) -> Path:
     """Validate, annotate and atomically write ``ds`` to ``path`` (netCDF4/HDF5).
 
@@ -338,26 +379,8 @@ def write_netcdf(ds: xr.Dataset, path: str | os.PathLike, inputs: dict | None = 
     """
     _check_metadata(ds)
     out, encoding = _prepare(ds, inputs)
-
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp_name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    os.close(fd)
-    try:
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp_name, 0o666 & ~umask)  # mkstemp creates 0600; use normal permissions
-        out.to_netcdf(tmp_name, mode="w", format="NETCDF4", engine="netcdf4", encoding=encoding)
-        _fsync_path(tmp_name)
-        os.replace(tmp_name, path)
-    except BaseException:
-        try:
-            os.remove(tmp_name)
-        except FileNotFoundError:
-            pass
-        raise
-    _fsync_path(path.parent, directory=True)
-    return path
+    return atomic_write(path, lambda tmp: out.to_netcdf(
+        tmp, mode="w", format="NETCDF4", engine="netcdf4", encoding=encoding))
 
 
 def read_netcdf(path: str | os.PathLike) -> xr.Dataset:
@@ -388,19 +411,31 @@ def gather_netcdf(paths, out, dim: str, drop=()) -> Path:
 
 
 def atomic_text(path, text: str) -> Path:
-    """Write ``text`` to ``path`` atomically (temporary file in the same
-    directory, fsync, rename); no partial file is ever left under ``path``."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="") as fh:
-            fh.write(text)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.remove(tmp)
-        raise
-    return path
+    """Write ``text`` (UTF-8, newlines as given) to ``path`` with :func:`atomic_write`."""
+    return atomic_write(path, lambda tmp: Path(tmp).write_text(text, encoding="utf-8", newline=""))
+
+
+def csv_text(rows: Iterable[Mapping], columns: Sequence[str],
+             fmt: Callable[[Any], Any] | None = None) -> str:
+    """CSV text of ``rows`` (dicts keyed by ``columns``) with a header line and
+    Unix line ends; ``fmt`` maps each cell value to what is written (default: as is)."""
+    buf = StringIO()
+    w = csv.DictWriter(buf, fieldnames=list(columns), lineterminator="\n")
+    w.writeheader()
+    for r in rows:
+        w.writerow(r if fmt is None else {k: fmt(v) for k, v in r.items()})
+    return buf.getvalue()
+
+
+def write_csv(path, rows: Iterable[Mapping], columns: Sequence[str],
+              fmt: Callable[[Any], Any] | None = None) -> Path:
+    """Write :func:`csv_text` of ``rows`` to ``path`` atomically: the one CSV writer
+    of the pipeline's tables."""
+    return atomic_text(path, csv_text(rows, columns, fmt))
+
+
+def write_frame(path, frame, float_format: str | None = None) -> Path:
+    """Write a pandas DataFrame as CSV (no index, Unix line ends) to ``path``
+    atomically, through :func:`atomic_text`: the tables the studies build as frames."""
+    return atomic_text(path, frame.to_csv(index=False, float_format=float_format,
+                                          lineterminator="\n"))

@@ -5,8 +5,8 @@ function, not the files of the jitted functions it calls.  The kernels here call
 across modules (``integrate`` -> ``models.*``), so an edit of a model file would
 otherwise leave a stale compiled integrator in the cache.  We therefore place the
 cache in ``<base>/<source hash>``, hashing every module that compiled code can
-depend on: each file that imports numba, plus ``params.py`` whose index constants
-are frozen into the kernels.  Editing a plot or workflow-logic module keeps the
+depend on: each file that imports numba, plus the numba-free files whose index
+constants are frozen into the kernels (:data:`FROZEN_CONSTANTS`).  Editing a plot or workflow-logic module keeps the
 compiled kernels.  ``<base>`` is ``$NUMBA_CACHE_DIR`` if set, else
 ``~/.cache/roll-numba``.
 """
@@ -20,13 +20,17 @@ from pathlib import Path
 
 PACKAGE_DIR = Path(__file__).resolve().parent
 _IMPORTS_NUMBA = re.compile(rb"^\s*(from numba|import numba)", re.MULTILINE)
+#: numba-free modules (paths relative to the package) whose constants - the layout of
+#: the parameter vectors - are compiled into the kernels as literals
+FROZEN_CONSTANTS = ("params.py", "experiment/model.py")
 
 
 def kernel_sources() -> list[Path]:
     """The package files compiled code can depend on (sorted)."""
     out = []
     for path in sorted(PACKAGE_DIR.rglob("*.py")):
-        if path.name == "params.py" or _IMPORTS_NUMBA.search(path.read_bytes()):
+        rel = path.relative_to(PACKAGE_DIR).as_posix()
+        if rel in FROZEN_CONSTANTS or _IMPORTS_NUMBA.search(path.read_bytes()):
             out.append(path)
     return out
 
@@ -44,6 +48,7 @@ def source_hash() -> str:
 
 
 def configure_numba_cache() -> str:
+    """Point numba's cache at ``<base>/<source hash>`` (see the module docstring); returns the directory."""
     base = os.environ.get("ROLL_NUMBA_CACHE_BASE") or os.environ.get("NUMBA_CACHE_DIR")
     if not base:
         base = str(Path.home() / ".cache" / "roll-numba")

@@ -41,15 +41,16 @@ def check_range(name, value, lo=None, hi=None, lo_open=False, hi_open=False, int
     """Raise :class:`ParameterError` unless ``value`` is a finite number (an integer
     if ``integer``) inside ``[lo, hi]`` (``lo_open`` / ``hi_open`` exclude the end);
     the message names ``name`` and the allowed range.  The one range validator of
-    the package: parameters, numerics, classifier settings, studies, CLI."""
+    the package: parameters, numerics, classifier settings, studies, CLI.  Returns
+    the value as a float (an int if ``integer``)."""
     if integer:
         if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
-            raise ParameterError(f"{name} must be an integer, got {value!r}")
+            raise ParameterError(f"{name} must be an integer, got {value!r}", name)
     elif isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
-        raise ParameterError(f"{name} must be a number, got {value!r}")
+        raise ParameterError(f"{name} must be a number, got {value!r}", name)
     v = float(value)
     if not math.isfinite(v):
-        raise ParameterError(f"{name} must be finite, got {value!r}")
+        raise ParameterError(f"{name} must be finite, got {value!r}", name)
     lb = "(" if lo_open else "["
     rb = ")" if hi_open else "]"
     rng = f"{lb}{'-inf' if lo is None else lo}, {'inf' if hi is None else hi}{rb}"
@@ -57,7 +58,8 @@ def check_range(name, value, lo=None, hi=None, lo_open=False, hi_open=False, int
         hi is not None and (v >= hi if hi_open else v > hi)
     )
     if bad:
-        raise ParameterError(f"{name} = {value!r} is out of range: allowed {rng}")
+        raise ParameterError(f"{name} = {value!r} is out of range: allowed {rng}", name)
+    return int(value) if integer else v
 
 
 @dataclass(frozen=True)
@@ -83,6 +85,7 @@ class RollParams:
 
     # ------------------------------------------------------------------ checks
     def validate(self) -> None:
+        """Raise :class:`ParameterError` naming the first key out of range."""
         if self.model not in MODELS:
             raise ParameterError(f"model = {self.model!r} is not one of {', '.join(MODELS)}")
         if self.eqdamp_reading not in EQDAMP_READINGS:
@@ -108,11 +111,6 @@ class RollParams:
 
     # --------------------------------------------------------------- derived
     @property
-    def K(self) -> float:
-        """Ivanov's K = (1 - e) / (1 + e)."""
-        return (1.0 - self.e) / (1.0 + self.e)
-
-    @property
     def zeta_eq(self) -> float:
         """Equivalent viscous damping added to zeta-bar by the eqdamp model.
 
@@ -125,19 +123,20 @@ class RollParams:
 
     @property
     def restitution(self) -> float:
-        """Velocity factor applied at each barrier crossing by the model's jump map."""
-        if self.model in ("elastic", "eqdamp"):
-            return 1.0
-        if self.model == "model1" and self.model1_jump == "delta_limit":
-            return math.exp(-(1.0 - self.e))
-        return self.e
+        """Velocity factor applied at each barrier crossing by the model's jump map
+        (``restitution`` of the model's module in :mod:`roll.models`)."""
+        from roll import models  # noqa: PLC0415 - keeps numba out of the parameter layer
+
+        return models.restitution(self)
 
     @property
     def zeta_effective(self) -> float:
+        """Linear damping handed to the kernel: zeta-bar, plus zeta_eq for ``eqdamp``."""
         return self.zeta + (self.zeta_eq if self.model == "eqdamp" else 0.0)
 
     @property
     def period(self) -> float:
+        """Forcing period T = 2 pi / nu."""
         return 2.0 * math.pi / self.nu
 
     def kernel_params(self) -> tuple:
@@ -146,6 +145,8 @@ class RollParams:
         A tuple, not an array: numba treats it as values that cannot alias the
         kernels' output arrays, which is what lets LLVM vectorise the lane loops.
         """
+        from roll import models  # noqa: PLC0415 - keeps numba out of the parameter layer
+
         p = np.zeros(N_P)
         p[P_ZETA] = self.zeta_effective
         p[P_GAMMA] = self.gamma
@@ -155,23 +156,27 @@ class RollParams:
         p[P_A] = self.a
         p[P_NU] = self.nu
         p[P_R] = self.restitution
-        p[P_K] = self.K if self.model == "model2" else 0.0
+        p[P_K] = models.jump_constant(self)
         p[P_QCAP] = self.q_capsize
         p[P_VSTICK] = self.v_stick
         return tuple(float(x) for x in p)
 
     @property
     def model_id(self) -> int:
+        """Integer id of the model (:data:`MODEL_ID`), the kernels' dispatch key."""
         return MODEL_ID[self.model]
 
     def replace(self, **kw) -> "RollParams":
+        """A copy with the fields in ``kw`` changed (validated)."""
         return replace(self, **kw)
 
     def as_dict(self) -> dict:
+        """The fields as a dict."""
         return asdict(self)
 
     @classmethod
     def field_names(cls) -> tuple[str, ...]:
+        """Names of the fields, in order."""
         return tuple(f.name for f in fields(cls))
 
 
@@ -193,5 +198,5 @@ class Numerics:
 
 
 def check_periods(name: str, value, lo: int = 0, hi: int = 1_000_000) -> int:
-    check_range(name, value, lo, hi, integer=True)
-    return int(value)
+    """:func:`check_range` for an integer count in [lo, hi]; returns it as an int."""
+    return check_range(name, value, lo, hi, integer=True)

@@ -63,17 +63,3 @@ def grazing_orbit(qi=-0.4, c3=-1.1, c5=0.1, n=801):
     dz = np.sqrt(np.clip(2.0 * (hg - zhuravlev_potential(z, qi, c3, c5)), 0.0, None))
     return z, dz
 
-
-def phase_orbit(H, qi=-0.4, c3=-1.1, c5=0.1, zmax=None, n=1601):
-    """Level set z'^2/2 + Pi(z) = H in the unfolded Zhuravlev plane.
-
-    Returns (z, dz_upper) over the z-range where the level set is real; for an
-    impacting orbit (H > H_g) it spans both signs of z (mirror images of the
-    physical orbit, joined at the barrier z = 0).
-    """
-    if zmax is None:
-        zmax = 1.0 - qi
-    z = np.linspace(-zmax, zmax, n)
-    arg = 2.0 * (H - zhuravlev_potential(z, qi, c3, c5))
-    dz = np.where(arg >= 0, np.sqrt(np.clip(arg, 0.0, None)), np.nan)
-    return z, dz

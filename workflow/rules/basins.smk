@@ -1,9 +1,29 @@
-"""Stage: safe basins, stability fractions, integrity charts, thresholds (thesis
-chapters 3 and 4).  Which sweeps exist is derived from the basin-type figures of
-the config by roll.pipeline.basins; every sweep is one NetCDF (dimension a, or
-(nu, a) for an integrity chart), computed in config-set chunks that are
-concatenated exactly (chunking never changes the data); a sweep of one chunk is
-a single job (sf_sweep / map_sweep) with nothing to gather."""
+"""Stage basins: safe basins, stability fractions, integrity charts, thresholds
+(thesis chapters 3 and 4).
+
+config `figures` (kinds grid, basins, stability_fraction, stability_boundary) and
+`basins` -> roll.pipeline.basins -> results/{basins,sf,maps,convergence}/*.nc ->
+figures and results/tables/basin_thresholds.csv.  Every sweep is one NetCDF
+(dimension a, or (nu, a) for an integrity chart), computed in config-set chunks
+that are concatenated exactly (chunking never changes the data); a sweep of one
+chunk is a single job (basin_sweep_sf / map_sweep) with nothing to gather.
+
+* basin_sweep               basins at the amplitudes the basin figures show
+* basin_sweep_sf            an S_f(a) sweep in one job (script basin_sweep.py)
+* basin_sweep_sf_chunk      one chunk of an S_f(a) sweep (script basin_sweep.py)
+* gather_sf / gather_map    concatenate the chunks (script gather.py)
+* map_sweep                 an integrity chart S_f(nu, a) in one job
+* map_sweep_chunk           one nu-chunk of an integrity chart (script map_sweep.py)
+* convergence               S_f of one case against periods, grid size and steps
+* basin_figure              any basin-type figure of the config
+* basin_figure_convergence  the convergence study (script basin_figure.py)
+* basin_thresholds          erosion-onset and full-erosion amplitudes (CSV)
+"""
+from roll.pipeline import basins as BF  # noqa: E402
+
+BASINS = config["basins"]
+BASIN_PLAN = BF.plan(config)
+BASIN_TARGETS = BF.targets(config)
 
 
 rule basin_sweep:
@@ -14,10 +34,7 @@ rule basin_sweep:
     output:
         "results/basins/{sweep}.nc",
     params:
-        run=lambda w: _sweep_params(
-            BASIN_SWEEPS[w.sweep], a=list(BASIN_SWEEPS[w.sweep]["a"]), n=BASINS["n"],
-            periods=BASINS["periods"], window=BASINS["window"],
-            max_attractors=BASINS["max_attractors"]),
+        run=lambda w: BF.basin_run(config, BASIN_PLAN, w.sweep),
         drop=[],
     log:
         "results/logs/basins/{sweep}.log",
@@ -27,7 +44,7 @@ rule basin_sweep:
     resources:
         mem_mb=1000,
     wildcard_constraints:
-        sweep=one_of(BASIN_SWEEPS),
+        sweep=one_of(BASIN_PLAN.basin_sweeps),
     conda:
         "../envs/roll.yaml"
     script:
@@ -36,7 +53,7 @@ rule basin_sweep:
 
 if BASINS["sf"]["chunks"] == 1:
 
-    rule sf_sweep:
+    rule basin_sweep_sf:
         """A whole S_f(a) sweep in one job (basins.sf.chunks = 1: nothing to gather;
         the same data as the chunks gathered, per-cell maps dropped)."""
         input:
@@ -45,8 +62,8 @@ if BASINS["sf"]["chunks"] == 1:
         output:
             "results/sf/{sweep}.nc",
         params:
-            run=lambda w: _sf_run(w, SF_A.tolist()),
-            drop=SF_DROP,
+            run=lambda w: BF.sf_run(config, BASIN_PLAN, w.sweep, BASIN_PLAN.sf_a.tolist()),
+            drop=BF.SF_DROP,
         log:
             "results/logs/sf/{sweep}.log",
         benchmark:
@@ -55,7 +72,7 @@ if BASINS["sf"]["chunks"] == 1:
         resources:
             mem_mb=1000,
         wildcard_constraints:
-            sweep=one_of(SF_SWEEPS),
+            sweep=one_of(BASIN_PLAN.sf_sweeps),
         conda:
             "../envs/roll.yaml"
         script:
@@ -63,7 +80,7 @@ if BASINS["sf"]["chunks"] == 1:
 
 else:
 
-    rule sf_chunk:
+    rule basin_sweep_sf_chunk:
         """One chunk of an S_f(a) sweep (kept, not temp: a params change of a chunk
         must stay visible to the rerun triggers after the sweep is gathered)."""
         input:
@@ -72,7 +89,8 @@ else:
         output:
             "results/sf/chunks/{sweep}_c{i}.nc",
         params:
-            run=lambda w: _sf_run(w, BF.chunk(SF_A, int(w.i), BASINS["sf"]["chunks"]).tolist()),
+            run=lambda w: BF.sf_run(config, BASIN_PLAN, w.sweep, BF.chunk(
+                BASIN_PLAN.sf_a, int(w.i), BASINS["sf"]["chunks"]).tolist()),
             drop=[],
         log:
             "results/logs/sf/{sweep}_c{i}.log",
@@ -82,14 +100,14 @@ else:
         resources:
             mem_mb=1000,
         wildcard_constraints:
-            sweep=one_of(SF_SWEEPS),
+            sweep=one_of(BASIN_PLAN.sf_sweeps),
             i=r"\d+",
         conda:
             "../envs/roll.yaml"
         script:
             "../scripts/basin_sweep.py"
 
-    rule sf_gather:
+    rule gather_sf:
         """Concatenate the chunks of an S_f sweep (basin maps dropped)."""
         input:
             chunks=lambda w: [f"results/sf/chunks/{w.sweep}_c{i}.nc"
@@ -99,11 +117,11 @@ else:
             "results/sf/{sweep}.nc",
         params:
             dim="a",
-            drop=SF_DROP,
+            drop=BF.SF_DROP,
         log:
             "results/logs/sf/{sweep}_gather.log",
         wildcard_constraints:
-            sweep=one_of(SF_SWEEPS),
+            sweep=one_of(BASIN_PLAN.sf_sweeps),
         conda:
             "../envs/roll.yaml"
         script:
@@ -115,12 +133,12 @@ if BASINS["map"]["chunks"] == 1:
     rule map_sweep:
         """A whole integrity chart S_f(nu, a) in one job (basins.map.chunks = 1)."""
         input:
-            lib=lib_deps("workflow/scripts/stability_map.py"),
+            lib=lib_deps("workflow/scripts/map_sweep.py"),
             kernels=KERNELS,
         output:
             "results/maps/{map}.nc",
         params:
-            run=lambda w: _map_run(w, MAP_NU.tolist()),
+            run=lambda w: BF.map_run(config, BASIN_PLAN, w.map, BASIN_PLAN.map_nu.tolist()),
         log:
             "results/logs/maps/{map}.log",
         benchmark:
@@ -129,23 +147,24 @@ if BASINS["map"]["chunks"] == 1:
         resources:
             mem_mb=1000,
         wildcard_constraints:
-            map=one_of(MAPS),
+            map=one_of(BASIN_PLAN.maps),
         conda:
             "../envs/roll.yaml"
         script:
-            "../scripts/stability_map.py"
+            "../scripts/map_sweep.py"
 
 else:
 
-    rule map_chunk:
+    rule map_sweep_chunk:
         """A chunk (in nu) of an integrity chart S_f(nu, a)."""
         input:
-            lib=lib_deps("workflow/scripts/stability_map.py"),
+            lib=lib_deps("workflow/scripts/map_sweep.py"),
             kernels=KERNELS,
         output:
             "results/maps/chunks/{map}_c{i}.nc",
         params:
-            run=lambda w: _map_run(w, BF.chunk(MAP_NU, int(w.i), BASINS["map"]["chunks"]).tolist()),
+            run=lambda w: BF.map_run(config, BASIN_PLAN, w.map, BF.chunk(
+                BASIN_PLAN.map_nu, int(w.i), BASINS["map"]["chunks"]).tolist()),
         log:
             "results/logs/maps/{map}_c{i}.log",
         benchmark:
@@ -154,14 +173,14 @@ else:
         resources:
             mem_mb=1000,
         wildcard_constraints:
-            map=one_of(MAPS),
+            map=one_of(BASIN_PLAN.maps),
             i=r"\d+",
         conda:
             "../envs/roll.yaml"
         script:
-            "../scripts/stability_map.py"
+            "../scripts/map_sweep.py"
 
-    rule map_gather:
+    rule gather_map:
         """Concatenate the nu-chunks of an integrity chart."""
         input:
             chunks=lambda w: [f"results/maps/chunks/{w.map}_c{i}.nc"
@@ -175,7 +194,7 @@ else:
         log:
             "results/logs/maps/{map}_gather.log",
         wildcard_constraints:
-            map=one_of(MAPS),
+            map=one_of(BASIN_PLAN.maps),
         conda:
             "../envs/roll.yaml"
         script:
@@ -190,11 +209,7 @@ rule convergence:
     output:
         "results/convergence/{case}.nc",
     params:
-        run=lambda w: _sweep_params(
-            CONVERGENCE[w.case], n=BASINS["convergence"]["base_n"],
-            periods=BASINS["convergence"]["base_periods"],
-            n_values=BASINS["convergence"]["n"], periods_values=BASINS["convergence"]["periods"],
-            steps_values=BASINS["convergence"]["steps_per_period"]),
+        run=lambda w: BF.convergence_run(config, BASIN_PLAN, w.case),
     log:
         "results/logs/convergence/{case}.log",
     benchmark:
@@ -203,7 +218,7 @@ rule convergence:
     resources:
         mem_mb=1000,
     wildcard_constraints:
-        case=one_of(CONVERGENCE),
+        case=one_of(BASIN_PLAN.convergence),
     conda:
         "../envs/roll.yaml"
     script:
@@ -213,7 +228,7 @@ rule convergence:
 rule basin_figure:
     """Figures of kinds grid, basins, stability_fraction, stability_boundary, convergence."""
     input:
-        data=_basin_figure_inputs,
+        data=lambda w: BF.figure_inputs(FIGURES[w.fig]),
         lib=lib_deps("workflow/scripts/basin_figure.py"),
     output:
         report(
@@ -223,7 +238,7 @@ rule basin_figure:
         ),
     params:
         figure=figure_entry,
-        caption=figure_caption,
+        caption=physics_caption,
         physics=config["physics"],
     log:
         "results/logs/figures/{fig}.log",
@@ -231,17 +246,17 @@ rule basin_figure:
         "results/benchmarks/figures/{fig}.tsv"
     threads: 1
     wildcard_constraints:
-        fig=figures_of_kind(*BF.BASIN_KINDS),
+        fig=figures_of_kind(*BF.KINDS),
     conda:
         "../envs/roll.yaml"
     script:
         "../scripts/basin_figure.py"
 
 
-rule convergence_figure:
+rule basin_figure_convergence:
     """S_f against periods, grid size and steps (not a thesis figure)."""
     input:
-        data=[f"results/convergence/{c}.nc" for c in CONVERGENCE],
+        data=[f"results/convergence/{c}.nc" for c in BASIN_PLAN.convergence],
         lib=lib_deps("workflow/scripts/basin_figure.py"),
     output:
         report(
@@ -251,7 +266,7 @@ rule convergence_figure:
         ),
     params:
         figure={"kind": "convergence", "thesis": "convergence"},
-        caption=lambda w: (CAPTION_DIR / "extra_basin_convergence.rst").read_text(encoding="utf-8"),
+        caption=lambda w: caption_text("extra_basin_convergence"),
         physics=config["physics"],
     log:
         "results/logs/figures/extra_basin_convergence.log",
@@ -267,8 +282,8 @@ rule convergence_figure:
 rule basin_thresholds:
     """Erosion-onset and full-erosion amplitudes per model and nu."""
     input:
-        sf=[f"results/sf/{n}.nc" for n in sorted(SF_SWEEPS)],
-        maps=[f"results/maps/{n}.nc" for n in sorted(MAPS)],
+        sf=[f"results/sf/{n}.nc" for n in sorted(BASIN_PLAN.sf_sweeps)],
+        maps=[f"results/maps/{n}.nc" for n in sorted(BASIN_PLAN.maps)],
         lib=lib_deps("workflow/scripts/basin_thresholds.py"),
     output:
         "results/tables/basin_thresholds.csv",

@@ -1,20 +1,25 @@
-"""Stage: bifurcation diagrams with regime classification (thesis Figs. 3.10, 3.16,
-3.22, 3.25, 4.12, 4.14, 4.16, 4.23, 4.26, 4.29) and the table of the regimes the
-thesis names in words (results/tables/regimes.csv).
+"""Stage bifurcation: bifurcation diagrams with regime classification (thesis Figs.
+3.10, 3.16, 3.22, 3.25, 4.12, 4.14, 4.16, 4.23, 4.26, 4.29) and the table of the
+regimes the thesis names in words (results/tables/regimes.csv).
 
-config `bifurcation` -> roll.pipeline.sweeps -> roll.mapping.bifurcation / roll.replication.regime_table
--> results/bifurcation/*.nc -> figures and table.
+config `bifurcation` -> roll.pipeline.bifurcation -> roll.mapping.bifurcation /
+roll.replication.regime_table -> results/bifurcation/*.nc -> figures and table.
 
 * bifurcation_sweep    one diagram's sweep over a (or nu): regime, exponent, 0-1
                        statistic, impacts and stroboscopic samples per initial condition
 * bifurcation_figure   the diagram (roll.plots.bifurcation)
-* regime_claims        every regime claim of roll.replication.regime_table.THESIS_CLAIMS classified
+* regime_claims        every regime claim of roll.replication.regime_table classified
 * regime_table         the claims as CSV: regimes found, does the thesis's occur
 
-Included after common.smk (uses lib_deps, one_of, REPO); `bifurcation_targets()`
-lists the targets for rule all.  Without a `bifurcation` section nothing is added.
+Without a `bifurcation` section nothing is added.
 """
-include: "bifurcation_common.smk"
+from roll.pipeline import bifurcation as BIFP  # noqa: E402
+
+BIF = config.get("bifurcation")
+DIAGRAMS = BIF["diagrams"] if BIF else {}
+check_config(BIFP.check, config)
+check_captions("bifurcation.diagrams", DIAGRAMS)
+BIFURCATION_TARGETS = BIFP.targets(config)
 
 
 rule bifurcation_sweep:
@@ -25,7 +30,7 @@ rule bifurcation_sweep:
     output:
         "results/bifurcation/{fig}.nc",
     params:
-        sweep=bifurcation_sweep_args,
+        sweep=lambda w: BIFP.sweep_params(w.fig, BIF),
         physics=config["physics"],
         numerics=config["numerics"],
     log:
@@ -50,11 +55,12 @@ rule bifurcation_figure:
         report(
             "results/figures/{fig}.png",
             caption="../report/figure.rst",
-            category=bifurcation_category,
+            category=lambda w: C.thesis_chapter(DIAGRAMS[w.fig]["thesis"]),
         ),
     params:
         thesis=lambda wildcards: DIAGRAMS[wildcards.fig]["thesis"],
-        caption=bifurcation_caption,
+        caption=lambda w: caption_text(w.fig, BIFP.run_note(
+            DIAGRAMS[w.fig], BIF, config["physics"], config["numerics"])),
     log:
         "results/logs/figures/{fig}.log",
     benchmark:
@@ -72,7 +78,7 @@ rule regime_claims:
     """Classify the stated initial condition and a grazing-orbit sample of every
     regime the thesis names in words (sections 3.4.1, 4.2.2, 4.3.2)."""
     input:
-        lib=lib_deps("workflow/scripts/bifurcation_claims.py"),
+        lib=lib_deps("workflow/scripts/regime_claims.py"),
         kernels=KERNELS,
     output:
         "results/bifurcation/regime_claims.nc",
@@ -89,14 +95,14 @@ rule regime_claims:
     conda:
         "../envs/roll.yaml"
     script:
-        "../scripts/bifurcation_claims.py"
+        "../scripts/regime_claims.py"
 
 
 rule regime_table:
     """The regime claims as a table: regimes found, whether the thesis's occurs."""
     input:
         claims="results/bifurcation/regime_claims.nc",
-        lib=lib_deps("workflow/scripts/bifurcation_table.py"),
+        lib=lib_deps("workflow/scripts/regime_table.py"),
     output:
         report("results/tables/regimes.csv", caption="../report/regimes.rst", category="Tables"),
     log:
@@ -105,4 +111,4 @@ rule regime_table:
     conda:
         "../envs/roll.yaml"
     script:
-        "../scripts/bifurcation_table.py"
+        "../scripts/regime_table.py"

@@ -1,7 +1,10 @@
-"""Shared set-up of the workflow: environment, config validation, targets derived
-from the config, and the code-version inputs of every rule.
+"""Shared set-up of the workflow: environment, config validation, the one caption
+check, the helpers every stage uses, and the code-version inputs of every rule.
 
-Included first by the Snakefile; it defines no rules.
+Included first by the Snakefile; it defines no rules.  Each stage file
+(workflow/rules/<stage>.smk) then checks its own config section with
+check_config(), its captions with check_captions(), and lists its targets for
+collect.smk.
 """
 import ast
 import functools
@@ -25,8 +28,8 @@ if str(SRC) not in sys.path:
 _pythonpath = [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p]
 os.environ.update(PYTHONPATH=os.pathsep.join([str(SRC)] + _pythonpath))
 
-from roll.pipeline import figures as F  # noqa: E402  (after the environment is set)
-from roll.params import ParameterError  # noqa: E402
+from roll.params import ParameterError  # noqa: E402  (after the environment is set)
+from roll.pipeline import common as C  # noqa: E402
 
 
 # --------------------------------------------------------------------------- #
@@ -43,64 +46,59 @@ def _config_error(err):
     return WorkflowError(f"Invalid config: {key}: {cause.message}")
 
 
+def check_config(check, *args):
+    """Run a cross-field ``check`` of the library (a stage's ``check(config)``); its
+    ParameterError, which names the config key, becomes "Invalid config: ..."."""
+    try:
+        check(*args)
+    except ParameterError as err:
+        raise WorkflowError(f"Invalid config: {err}") from None
+
+
+CAPTION_DIR = REPO / "workflow" / "report"
+
+
+def check_captions(section, names):
+    """The one caption check: every figure ``names`` of config ``section`` (e.g.
+    "figures", "bifurcation.diagrams") has its caption file workflow/report/<name>.rst."""
+    missing = [n for n in names if not (CAPTION_DIR / f"{n}.rst").is_file()]
+    if missing:
+        raise WorkflowError(
+            "Invalid config: no caption file for "
+            + ", ".join(f"{section}.{n} (workflow/report/{n}.rst)" for n in missing))
+
+
+def caption_text(name, note=""):
+    """The caption file of figure ``name`` and, after a blank line, ``note`` (the
+    parameters of its run, from the config)."""
+    text = (CAPTION_DIR / f"{name}.rst").read_text(encoding="utf-8").strip()
+    return f"{text}\n\n{note}" if note else text
+
+
 try:
     validate(config, "../schemas/config.schema.yaml")
 except WorkflowError as err:
     raise _config_error(err) from None
-try:
-    F.check_globals(config["physics"], config["numerics"])
-    for _fig, _entry in config["figures"].items():
-        F.check_figure(_fig, _entry, config["physics"], config["numerics"],
-                       config["panel_search"])
-except ParameterError as err:
-    raise WorkflowError(f"Invalid config: {err}") from None
+check_config(C.check_globals, config["physics"], config["numerics"])
 
 FIGURES = config["figures"]
-CAPTION_DIR = REPO / "workflow" / "report"
-_missing = [fig for fig in FIGURES if not (CAPTION_DIR / f"{fig}.rst").is_file()]
-if _missing:
-    raise WorkflowError(
-        "Invalid config: no caption file for "
-        + ", ".join(f"figures.{fig} (workflow/report/{fig}.rst)" for fig in _missing)
-    )
-
-# Simulation cases: name -> case dict, and the cases of each response figure;
-# searched cases (initial condition from a regime search) and their searches.
-CASES = {}
-SEARCH_CASES = {}
-SEARCHES = {}
-FIGURE_CASES = {}
-for _fig, _entry in FIGURES.items():
-    if _entry["kind"] in F.RESPONSE_KINDS:
-        FIGURE_CASES[_fig] = []
-        for _case in F.figure_cases(_entry, config["physics"], config["numerics"],
-                                    config["panel_search"]):
-            _name = F.case_name(_case)
-            if F.is_search_case(_case):
-                SEARCH_CASES[_name] = _case
-                SEARCHES[F.search_name(_case)] = F.search_params(_case)
-            else:
-                CASES[_name] = _case
-            FIGURE_CASES[_fig].append(_name)
+check_captions("figures", FIGURES)
 
 
 # --------------------------------------------------------------------------- #
-# Targets and input / params functions
+# Helpers of the stages' rules
 # --------------------------------------------------------------------------- #
-def figure_targets():
-    """Every figure PNG declared in the config."""
-    return [f"results/figures/{fig}.png" for fig in FIGURES]
-
-
-def caption_files():
-    """The caption file of every figure declared in the config."""
-    return [f"workflow/report/{fig}.rst" for fig in FIGURES]
-
-
 def one_of(names):
     """Wildcard constraint matching exactly ``names`` (nothing if empty)."""
     names = sorted(names)
     return "|".join(re.escape(n) for n in names) if names else "(?!)"
+
+
+def config_part(section, key, default=None):
+    """``config[section][key]``, or ``default`` ({} if None) when the config has no
+    ``section`` (an optional stage: its rules then match nothing)."""
+    block = config.get(section)
+    return block[key] if block else ({} if default is None else default)
 
 
 def figures_of_kind(*kinds):
@@ -108,64 +106,19 @@ def figures_of_kind(*kinds):
     return one_of(fig for fig, entry in FIGURES.items() if entry["kind"] in kinds)
 
 
-def case_constraint():
-    """Wildcard constraint: the names of every simulation case."""
-    return one_of(CASES)
-
-
-def case_params(wildcards):
-    """The case dict of ``{case}`` (every parameter of the simulation)."""
-    return CASES[wildcards.case] if wildcards.case in CASES else SEARCH_CASES[wildcards.case]
-
-
-def search_case_constraint():
-    """Wildcard constraint: the names of every searched simulation case."""
-    return one_of(SEARCH_CASES)
-
-
-def search_constraint():
-    """Wildcard constraint: the names of every regime search."""
-    return one_of(SEARCHES)
-
-
-def search_params(wildcards):
-    """The parameters of the regime search ``{search}``."""
-    return SEARCHES[wildcards.search]
-
-
-def case_search(wildcards):
-    """The regime search a searched case ``{case}`` draws its initial condition from."""
-    return f"results/search/{F.search_name(SEARCH_CASES[wildcards.case])}.nc"
-
-
-def search_targets():
-    """Every regime search, and the table of their outcomes."""
-    if not SEARCHES:
-        return []
-    return ["results/tables/panel_search.csv"]
-
-
 def figure_entry(wildcards):
     """The (validated, default-filled) config entry of ``{fig}``."""
     return FIGURES[wildcards.fig]
 
 
-def figure_sims(wildcards):
-    """The simulation files of ``{fig}``, one per panel, in panel order."""
-    return [f"results/sims/{name}.nc" for name in FIGURE_CASES[wildcards.fig]]
-
-
-def figure_caption(wildcards):
-    """The RST caption of ``{fig}``: its caption file (thesis number, thesis caption,
-    replication notes) and the parameters of the run, taken from the config."""
-    text = (CAPTION_DIR / f"{wildcards.fig}.rst").read_text(encoding="utf-8").strip()
-    note = F.run_note(FIGURES[wildcards.fig], config["physics"], config["numerics"])
-    return f"{text}\n\n{note}"
+def physics_caption(wildcards):
+    """Caption of ``{fig}`` for figures that depend on the coefficients only."""
+    return caption_text(wildcards.fig, C.physics_note(config["physics"]))
 
 
 def figure_category(wildcards):
     """Report category of ``{fig}``: the thesis chapter, e.g. "Chapter 3"."""
-    return F.thesis_chapter(FIGURES[wildcards.fig]["thesis"])
+    return C.thesis_chapter(FIGURES[wildcards.fig]["thesis"])
 
 
 # --------------------------------------------------------------------------- #
@@ -236,5 +189,5 @@ def lib_deps(script):
 # job that must rerun, and then drops those whose only link to it is ancient, so
 # an edited module of theirs would go unnoticed (snakemake/snakemake#4166).
 # numba_kernels imports only modules that every one of these rules imports too
-# (tests/test_workflow.py checks it), so whenever it reruns they rerun anyway.
+# (tests/workflow/test_workflow.py checks it), so whenever it reruns they rerun anyway.
 KERNELS = "results/cache/numba_kernels.json"

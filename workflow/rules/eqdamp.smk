@@ -1,7 +1,8 @@
-"""Stage: the equivalent viscous damping study of thesis section 4.5.
+"""Stage eqdamp: the equivalent viscous damping study of thesis section 4.5.
 
-config `eqdamp` -> roll.eqdamp.study -> results/eqdamp/*.nc -> Figs. 4.36-4.54 and the
-table of the three errors the thesis quotes (results/tables/eqdamp_quoted_errors.csv).
+config `eqdamp` -> roll.pipeline.eqdamp -> roll.eqdamp.study -> results/eqdamp/*.nc ->
+Figs. 4.36-4.54 and the table of the three errors the thesis quotes
+(results/tables/eqdamp_quoted_errors.csv).
 
 * eqdamp_zeta_check   eqs. 4.27-4.29 against a numerical energy balance (one NetCDF)
 * eqdamp_compare      rk, Model 2 and eqdamp (both readings) for one run of eqdamp.runs
@@ -11,13 +12,17 @@ table of the three errors the thesis quotes (results/tables/eqdamp_quoted_errors
 * eqdamp_figure       any figure of eqdamp.figures (kinds overlay, history, energy,
                       surface, contour)
 
-Included after common.smk (uses lib_deps, one_of); `eqdamp_targets()` of
-eqdamp_common.smk lists the targets for rule all.  Without an `eqdamp` section in
-the config nothing is added.
+Without an `eqdamp` section in the config nothing is added.
 """
+from roll.pipeline import eqdamp as EQ  # noqa: E402
+
+EQDAMP = config.get("eqdamp")
+if EQDAMP:
+    check_config(EQ.check_block, EQDAMP, config["physics"], config["numerics"])
+    check_captions("eqdamp.figures", EQDAMP["figures"])
 
 
-include: "eqdamp_common.smk"
+EQDAMP_TARGETS = EQ.targets(config)
 
 
 rule eqdamp_zeta_check:
@@ -27,7 +32,7 @@ rule eqdamp_zeta_check:
     output:
         "results/eqdamp/zeta_eq_check.nc",
     params:
-        check=lambda wildcards: _eq("zeta_check"),
+        check=config_part("eqdamp", "zeta_check"),
     log:
         "results/logs/eqdamp/zeta_eq_check.log",
     benchmark:
@@ -46,7 +51,7 @@ rule eqdamp_compare:
     output:
         "results/eqdamp/runs/{run}.nc",
     params:
-        run=eqdamp_run,
+        run=lambda w: EQ.run_args(EQDAMP, w.run),
         physics=config["physics"],
         numerics=config["numerics"],
     log:
@@ -57,7 +62,7 @@ rule eqdamp_compare:
     conda:
         "../envs/roll.yaml"
     wildcard_constraints:
-        run=one_of(_eq("runs")),
+        run=one_of(config_part("eqdamp", "runs")),
     script:
         "../scripts/eqdamp_compare.py"
 
@@ -69,7 +74,7 @@ rule eqdamp_surface:
     output:
         "results/eqdamp/surface_{erange}.nc",
     params:
-        surface=eqdamp_surface_args,
+        surface=lambda w: EQ.surface_args(EQDAMP, w.erange),
         physics=config["physics"],
         numerics=config["numerics"],
     log:
@@ -80,7 +85,7 @@ rule eqdamp_surface:
     conda:
         "../envs/roll.yaml"
     wildcard_constraints:
-        erange=one_of(_eq("surfaces").get("e_ranges", {})),
+        erange=one_of(config_part("eqdamp", "surfaces").get("e_ranges", {})),
     script:
         "../scripts/eqdamp_surface.py"
 
@@ -92,7 +97,7 @@ rule eqdamp_sensitivity:
     output:
         "results/eqdamp/sensitivity.nc",
     params:
-        study=eqdamp_sensitivity_args,
+        study=lambda w: EQ.sensitivity_args(EQDAMP),
         physics=config["physics"],
         numerics=config["numerics"],
     log:
@@ -128,14 +133,15 @@ rule eqdamp_table:
 rule eqdamp_figure:
     """One figure of eqdamp.figures from its run or surfaces."""
     input:
-        data=eqdamp_figure_inputs,
+        data=lambda w: EQ.figure_inputs(EQDAMP, w.fig),
         lib=lib_deps("workflow/scripts/eqdamp_figure.py"),
     output:
         report("results/figures/{fig}.png", caption="../report/figure.rst",
                category="Chapter 4"),
     params:
         figure=lambda wildcards: EQDAMP["figures"][wildcards.fig],
-        caption=eqdamp_caption,
+        caption=lambda w: caption_text(
+            w.fig, EQ.run_note(EQDAMP, w.fig, config["numerics"])),
         window_periods=lambda wildcards: EQDAMP["window_periods"],
         ranges=lambda wildcards: list(EQDAMP["surfaces"]["e_ranges"]),
     log:
@@ -146,6 +152,6 @@ rule eqdamp_figure:
     conda:
         "../envs/roll.yaml"
     wildcard_constraints:
-        fig=one_of(_eq("figures")),
+        fig=one_of(config_part("eqdamp", "figures")),
     script:
         "../scripts/eqdamp_figure.py"

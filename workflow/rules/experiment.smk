@@ -1,6 +1,6 @@
-"""Stage: chapter 5, the model-scale experiment (identification and predictions).
+"""Stage experiment: chapter 5, the model-scale experiment (identification and predictions).
 
-config `experiment` -> roll.experiment.study / roll.experiment.model ->
+config `experiment` -> roll.pipeline.experiment -> roll.experiment.study ->
 results/experiment/*.nc and results/tables/experiment_*.csv -> Figs. 5.13-5.29.
 
 * experiment_identification   eqs. 5.1-5.9, 5.19-5.22: thesis value beside computed (CSV)
@@ -12,30 +12,18 @@ results/experiment/*.nc and results/tables/experiment_*.csv -> Figs. 5.13-5.29.
 * experiment_free_decay       Fig. 5.28's free vibration from 10 deg
 * experiment_figure           any figure of experiment.figures
 
-Included after common.smk (uses lib_deps, one_of); `experiment_targets()` lists the
-targets for rule all (helpers live in roll.experiment.study, so that this file holds
-rules only).  Without an `experiment` section in the config nothing is added.
+The input and params functions live in roll.pipeline.experiment, so that this file
+holds rules only.  Without an `experiment` section in the config nothing is added.
 """
-from roll.experiment import study as EXP  # noqa: E402
+from roll.pipeline import experiment as EXP  # noqa: E402
 
 EXPERIMENT = config.get("experiment")
-EXPERIMENT_CAPTIONS = REPO / "workflow" / "report"
 if EXPERIMENT:
-    try:
-        EXP.check_config(EXPERIMENT)
-    except ParameterError as err:
-        raise WorkflowError(f"Invalid config: {err}") from None
-    _missing_exp = [f for f in EXPERIMENT["figures"]
-                    if not (EXPERIMENT_CAPTIONS / f"{f}.rst").is_file()]
-    if _missing_exp:
-        raise WorkflowError(
-            "Invalid config: no caption file for "
-            + ", ".join(f"experiment.figures.{f} (workflow/report/{f}.rst)" for f in _missing_exp))
+    check_config(EXP.check_block, EXPERIMENT)
+    check_captions("experiment.figures", EXPERIMENT["figures"])
 
 
-_exp = lambda key, default=None: (EXPERIMENT[key] if EXPERIMENT
-                                  else ({} if default is None else default))
-experiment_targets = lambda: EXP.workflow_targets(EXPERIMENT)
+EXPERIMENT_TARGETS = EXP.targets(config)
 
 
 rule experiment_identification:
@@ -63,10 +51,10 @@ rule experiment_calibration:
     output:
         "results/experiment/calibration.nc",
     params:
-        model=lambda wildcards: _exp("model"),
-        excitation=lambda wildcards: _exp("excitation"),
-        calibration=lambda wildcards: _exp("calibration"),
-        simulation=lambda wildcards: _exp("simulation"),
+        model=config_part("experiment", "model"),
+        excitation=config_part("experiment", "excitation"),
+        calibration=config_part("experiment", "calibration"),
+        simulation=config_part("experiment", "simulation"),
     log:
         "results/logs/experiment/calibration.log",
     benchmark:
@@ -86,10 +74,10 @@ rule experiment_response:
     output:
         "results/experiment/response_N{motor}_{law}.nc",
     params:
-        model=lambda wildcards: _exp("model"),
-        excitation=lambda wildcards: _exp("excitation"),
-        simulation=lambda wildcards: _exp("simulation"),
-        barriers=lambda wildcards: _exp("barriers_deg", []),
+        model=config_part("experiment", "model"),
+        excitation=config_part("experiment", "excitation"),
+        simulation=config_part("experiment", "simulation"),
+        barriers=config_part("experiment", "barriers_deg", []),
     log:
         "results/logs/experiment/response_N{motor}_{law}.log",
     benchmark:
@@ -98,7 +86,7 @@ rule experiment_response:
     conda:
         "../envs/roll.yaml"
     wildcard_constraints:
-        motor=one_of(f"{float(m):g}" for m in _exp("motor_speeds", [])),
+        motor=one_of(f"{float(m):g}" for m in config_part("experiment", "motor_speeds", [])),
         law=one_of(EXP.LAW_NAMES),
     script:
         "../scripts/experiment_response.py"
@@ -131,11 +119,11 @@ rule experiment_sensitivity:
     output:
         "results/experiment/sensitivity.nc",
     params:
-        model=lambda wildcards: _exp("model"),
-        excitation=lambda wildcards: _exp("excitation"),
-        simulation=lambda wildcards: _exp("simulation"),
-        sensitivity=lambda wildcards: _exp("sensitivity"),
-        barriers=lambda wildcards: _exp("barriers_deg", []),
+        model=config_part("experiment", "model"),
+        excitation=config_part("experiment", "excitation"),
+        simulation=config_part("experiment", "simulation"),
+        sensitivity=config_part("experiment", "sensitivity"),
+        barriers=config_part("experiment", "barriers_deg", []),
     log:
         "results/logs/experiment/sensitivity.log",
     benchmark:
@@ -173,8 +161,8 @@ rule experiment_free_decay:
     output:
         "results/experiment/free_decay.nc",
     params:
-        model=lambda wildcards: _exp("model"),
-        free_decay=lambda wildcards: _exp("free_decay"),
+        model=config_part("experiment", "model"),
+        free_decay=config_part("experiment", "free_decay"),
     log:
         "results/logs/experiment/free_decay.log",
     benchmark:
@@ -189,7 +177,7 @@ rule experiment_free_decay:
 rule experiment_figure:
     """One figure of experiment.figures."""
     input:
-        unpack(lambda wildcards: {**EXP.figure_input_files(EXPERIMENT, wildcards.fig),
+        unpack(lambda wildcards: {**EXP.figure_inputs(EXPERIMENT, wildcards.fig),
                                   "lib": lib_deps("workflow/scripts/experiment_figure.py")}),
     output:
         report("results/figures/{fig}.png", caption="../report/figure.rst",
@@ -197,8 +185,7 @@ rule experiment_figure:
     params:
         figure=lambda wildcards: EXPERIMENT["figures"][wildcards.fig],
         settings=lambda wildcards: {k: EXPERIMENT[k] for k in ("model", "morlet")},
-        caption=lambda wildcards: EXP.caption_text(
-            EXPERIMENT_CAPTIONS / f"{wildcards.fig}.rst", EXPERIMENT),
+        caption=lambda wildcards: caption_text(wildcards.fig, EXP.run_note(EXPERIMENT)),
     log:
         "results/logs/figures/{fig}.log",
     benchmark:
@@ -207,6 +194,6 @@ rule experiment_figure:
     conda:
         "../envs/roll.yaml"
     wildcard_constraints:
-        fig=one_of(_exp("figures")),
+        fig=one_of(config_part("experiment", "figures")),
     script:
         "../scripts/experiment_figure.py"

@@ -1,12 +1,30 @@
-"""Stage: the replication report - every claim of the registry beside the value
-the pipeline reproduces (results/report/claims.csv and claims.md)."""
+"""Stage report: the replication report - every claim of the registry
+(docs/claims.yaml) beside the value the pipeline reproduces
+(results/report/claims.csv and claims.md).
+
+* claims   evaluate the registry against the datasets and tables
+
+Included after the stages whose files the registry reads; a claim whose input
+this configuration does not make is reported "not computable".
+"""
+import roll.replication.claims as CL  # noqa: E402
+
+CLAIMS_REGISTRY = "docs/claims.yaml"
+CLAIMS = CL.load_registry(REPO / CLAIMS_REGISTRY)
+#: Every dataset and table of the stages the registry reads, for this configuration.
+CLAIM_SOURCES = set(BF.datasets(config) + BASIN_TARGETS + EQDAMP_TARGETS + EXPERIMENT_TARGETS
+                    + BIFURCATION_TARGETS)
+#: The registry's inputs that this configuration produces (the others make their
+#: claims "not computable" in the report, and say so).
+CLAIM_INPUTS = [p for p in CL.inputs_of(CLAIMS) if p in CLAIM_SOURCES]
+REPORT_TARGETS = ["results/report/claims.csv", "results/report/claims.md"]
 
 
 rule claims:
     """Evaluate docs/claims.yaml against the datasets and tables."""
     input:
         registry=CLAIMS_REGISTRY,
-        data=claim_inputs(),
+        data=CLAIM_INPUTS,
         lib=lib_deps("workflow/scripts/claims.py"),
     output:
         csv="results/report/claims.csv",

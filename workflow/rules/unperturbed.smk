@@ -1,5 +1,14 @@
-"""Stage: the unperturbed (undamped, unforced) dynamics of thesis Sec. 3.3,
-computed straight from roll.physics (no simulation)."""
+"""Stage unperturbed: the unperturbed (undamped, unforced) dynamics of thesis
+Sec. 3.3, Figs. 3.2-3.3, computed straight from roll.physics (no simulation).
+
+config `figures` (kinds potential, orbits) -> roll.pipeline.unperturbed -> figures.
+
+* unperturbed_potential   restoring moment and potential (kind potential)
+* unperturbed_orbits      constant-energy orbits, grazing orbit dashed (kind orbits)
+"""
+from roll.pipeline import unperturbed as UP  # noqa: E402
+
+UNPERTURBED_TARGETS = UP.targets(config)
 
 
 rule unperturbed_potential:
@@ -15,7 +24,7 @@ rule unperturbed_potential:
     params:
         figure=figure_entry,
         physics=config["physics"],
-        caption=figure_caption,
+        caption=physics_caption,
     log:
         "results/logs/figures/{fig}.log",
     benchmark:
@@ -42,7 +51,7 @@ rule unperturbed_orbits:
     params:
         figure=figure_entry,
         physics=config["physics"],
-        caption=figure_caption,
+        caption=physics_caption,
     log:
         "results/logs/figures/{fig}.log",
     benchmark:

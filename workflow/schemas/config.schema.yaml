@@ -180,7 +180,7 @@ properties:
           c2: {description: "c2 of eq. 5.23 (Fig. 5.29: -0.0296).", type: number, minimum: -100, maximum: 0, default: -0.0296}
           phi_capsize_deg: {description: "Capsize angle (deg); a run passing +-phi_c stops as capsized (thesis 82).", type: number, exclusiveMinimum: 0, maximum: 180, default: 82.0}
           v_stick: {description: "Rebound speed (rad/s) below which accumulating impacts end in sticking to the barrier.", type: number, minimum: 0, maximum: 0.1, default: 1.0e-6}
-          formulation: {description: "'ivanov': eq. 5.17 in the Ivanov coordinates (S, V); 'direct': (phi, phi') with the impact map (same physics).", type: string, enum: [ivanov, direct], default: ivanov}
+          formulation: {description: "'model2' (as Model 2 of chapter 4): eq. 5.17 in the Ivanov coordinates (S, V); 'rk' (as R.K.): (phi, phi') with the impact map phi' -> -e phi' (same physics).", type: string, enum: [model2, rk], default: model2}
       excitation:
         description: Wave moment of eqs. 5.13-5.15; principal wave frequency 2 N_m.
         type: object

@@ -1,4 +1,4 @@
-"""Rules basin_sweep / sf_sweep / sf_chunk: safe basins of one (model, nu, e) at a
+"""Rules basin_sweep / basin_sweep_sf / basin_sweep_sf_chunk: safe basins of one (model, nu, e) at a
 list of a (the variables in params.drop left out)."""
 import sys
 

@@ -3,8 +3,8 @@ import sys
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w", buffering=1)  # noqa: F821
 
-from roll.pipeline.figures import plain_caption  # noqa: E402
 from roll.io import read_netcdf  # noqa: E402
+from roll.pipeline.common import plain_caption  # noqa: E402
 from roll.plots.bifurcation import bifurcation_figure  # noqa: E402
 
 sm = snakemake  # noqa: F821

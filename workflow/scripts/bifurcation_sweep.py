@@ -6,7 +6,7 @@ sys.stderr = sys.stdout = open(snakemake.log[0], "w", buffering=1)  # noqa: F821
 from roll.integrate.batch import set_threads  # noqa: E402
 from roll.io import write_netcdf  # noqa: E402
 from roll.mapping.bifurcation import bifurcation_sweep  # noqa: E402
-from roll.pipeline.sweeps import sweep_arguments  # noqa: E402
+from roll.pipeline.bifurcation import sweep_arguments  # noqa: E402
 
 sm = snakemake  # noqa: F821
 args = sweep_arguments(sm.params.sweep["entry"], sm.params.sweep, sm.params.physics, sm.params.numerics)

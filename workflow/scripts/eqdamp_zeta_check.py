@@ -4,7 +4,7 @@ import sys
 sys.stderr = sys.stdout = open(snakemake.log[0], "w", buffering=1)  # noqa: F821
 
 from roll.io import write_netcdf  # noqa: E402
-from roll.eqdamp.study import zeta_eq_check  # noqa: E402
+from roll.eqdamp.theory import zeta_eq_check  # noqa: E402
 
 check = snakemake.params.check  # noqa: F821
 ds = zeta_eq_check(check["e"], check["eps"])

@@ -3,9 +3,9 @@ import sys
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w", buffering=1)  # noqa: F821
 
-from roll.io import read_netcdf  # noqa: E402
-from roll.experiment.study import sensitivity_table  # noqa: E402
+from roll.io import read_netcdf, write_frame  # noqa: E402
+from roll.experiment.tables import sensitivity_table  # noqa: E402
 
 table = sensitivity_table(read_netcdf(snakemake.input.sensitivity))  # noqa: F821
 print(table.to_string())
-table.to_csv(snakemake.output[0], index=False, float_format="%.6g")  # noqa: F821
+write_frame(snakemake.output[0], table, float_format="%.6g")  # noqa: F821

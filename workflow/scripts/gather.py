@@ -1,4 +1,4 @@
-"""Rules sf_gather / map_gather: concatenate chunk datasets along one dimension."""
+"""Rules gather_sf / gather_map: concatenate chunk datasets along one dimension."""
 import sys
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w", buffering=1)  # noqa: F821

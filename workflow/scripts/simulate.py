@@ -5,9 +5,9 @@ sys.stderr = sys.stdout = open(snakemake.log[0], "w", buffering=1)  # noqa: F821
 
 import numba  # noqa: E402
 
-from roll.pipeline.figures import case_arguments  # noqa: E402
-from roll.io import write_netcdf  # noqa: E402
 from roll.integrate.trajectory import simulate, trajectory_dataset  # noqa: E402
+from roll.io import write_netcdf  # noqa: E402
+from roll.pipeline.responses import case_arguments  # noqa: E402
 
 numba.set_num_threads(snakemake.threads)  # noqa: F821  (rule threads bound numba's)
 case = dict(snakemake.params.case)  # noqa: F821

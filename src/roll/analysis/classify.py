@@ -63,21 +63,11 @@ as far as that bound can tell.  Longer chaotic transients exist here (about 4300
 periods for elastic impact at nu = 0.88, a = 0.084 from (z0, z0') = (0.15, 0.31),
 thesis Fig. 4.4(a)); a larger ``settle_max`` resolves them.
 
-Lyapunov exponent (Benettin two-trajectory method)
---------------------------------------------------
-Reference and perturbed trajectories are advanced together, renormalised to a
-separation ``lyap_d0`` every ``lyap_renorm`` periods, and the logarithmic growths
-are summed; the exponent is given per forcing period.  The separation is
-measured in a state that stays continuous through impacts:
-
-* ``model2``: its native Ivanov state (s, v);
-* ``elastic``, ``eqdamp``: the Zhuravlev state (z, z') (continuous, r = 1);
-* ``model1`` and ``rk``: the unfolded Zhuravlev state (z, z') with the Ivanov-like
-  rescaling v = z' / (1 - K sgn(z z')), K = (1 - r)/(1 + r), r the model's
-  velocity factor (:attr:`roll.params.RollParams.restitution`).  Plain mirroring
-  leaves a (1 - r) z' jump at each impact; with this v, z'_+ = r z'_- maps to a
-  continuous v, and v is also continuous at turning points (v = 0 there).  For
-  ``rk`` the unfolding sign is the parity of the number of impacts.
+The algorithms live one per module: period detection in
+:mod:`roll.analysis.periods` (:func:`~roll.analysis.periods.recurrence_residuals`,
+:func:`~roll.analysis.periods.period_test`), the Benettin exponent and the final
+run in :mod:`roll.analysis.lyapunov`, the 0-1 test in :mod:`roll.analysis.zero_one`;
+this module holds the settings, the settling and the decision.
 
 The settling chunks restart :func:`roll.integrate.batch.run_batch` from the physical state
 (q, q') at the chunk end; this continues the same physical trajectory (the
@@ -91,25 +81,25 @@ import math
 from dataclasses import asdict, dataclass, fields
 
 import numpy as np
-from numba import njit, prange
 
-from roll.integrate.batch import run_batch, set_threads
-from roll.integrate.kernel import (
-    STATUS_CAPSIZED,
-    STATUS_OK,
-    STATUS_OVERFLOW,
-    initial_state,
-    integrate_kernel,
-    sine_table,
+from roll.analysis.lyapunov import (
+    R_DONE,
+    R_LOG,
+    R_LOG1,
+    R_LOG2,
+    R_STATUS,
+    R_TEND,
+    check_initial_conditions,
+    final_run,
 )
-from roll.models import MODEL2, RK, to_physical
-from roll.params import P_NU, P_QI, Numerics, ParameterError, RollParams, check_range, check_periods
-from roll.analysis.regimes import PERIODIC_REGIMES, REGIME_IDS, REGIMES
+from roll.analysis.periods import period_test, recurrence_residuals
+from roll.analysis.regimes import REGIMES
+from roll.analysis.zero_one import zero_one_test
+from roll.integrate.batch import run_batch
+from roll.integrate.kernel import STATUS_CAPSIZED, STATUS_OK, STATUS_OVERFLOW
+from roll.params import Numerics, ParameterError, RollParams, check_range
 
 __all__ = [
-    "REGIMES",
-    "REGIME_IDS",
-    "PERIODIC_REGIMES",
     "ROLLOVER",
     "PERIOD1",
     "PERIOD1_IMPACT",
@@ -119,16 +109,14 @@ __all__ = [
     "CHAOTIC",
     "UNRESOLVED",
     "TRANSIENT_KINDS",
+    "DECAY",
+    "MODULATED_TRANSIENT",
+    "CHAOTIC_TRANSIENT",
     "ClassifySettings",
     "Classification",
     "classify",
     "classify_batch",
-    "recurrence_residuals",
-    "detect_period",
     "regime_of",
-    "lyapunov",
-    "zero_one_test",
-    "continuous_state",
 ]
 
 (ROLLOVER, PERIOD1, PERIOD1_IMPACT, PERIOD2, MULTI_PERIODIC, MODULATED, CHAOTIC,
@@ -137,9 +125,28 @@ __all__ = [
 TRANSIENT_KINDS = ("decay", "modulated_transient", "chaotic_transient")
 DECAY, MODULATED_TRANSIENT, CHAOTIC_TRANSIENT = range(len(TRANSIENT_KINDS))
 
-# result columns of the final-run kernel
-_R_STATUS, _R_TEND, _R_DONE, _R_LOG, _R_LOG1, _R_LOG2, _R_NLOST, _R_NIMP = range(8)
-_N_R = 8
+
+#: Allowed range of every setting: (name, lo, hi, integer (else lo open)).
+_RANGES = (
+    ("k_max", 1, 256, True),
+    ("window", 4, 100000, True),
+    ("settle_min", 1, 10_000_000, True),
+    ("chunk", 2, 1_000_000, True),
+    ("settle_max", 1, 10_000_000, True),
+    ("conv_tol", 0.0, 1e-3, False),
+    ("loose_tol", 0.0, 0.5, False),
+    ("min_contraction", 0.0, 10.0, False),
+    ("transient_tol", 0.0, 1.0, False),
+    ("size_floor", 0.0, 1.0, False),
+    ("plateau_chunks", 1, 1000, True),
+    ("max_rounds", 1, 100, True),
+    ("lyap_periods", 2, 10_000_000, True),
+    ("lyap_renorm", 1, 1000, True),
+    ("lyap_d0", 0.0, 1e-3, False),
+    ("chaos_threshold", 0.0, 10.0, False),
+    ("zero_one_c", 1, 10000, True),
+    ("seed", 0, 2**63 - 1, True),
+)
 
 
 @dataclass(frozen=True)
@@ -166,24 +173,8 @@ class ClassifySettings:
     seed: int = 12345  # seed of the 0-1 test's frequencies
 
     def __post_init__(self):
-        check_range("k_max", self.k_max, 1, 256, integer=True)
-        check_range("window", self.window, 4, 100000, integer=True)
-        check_range("settle_min", self.settle_min, 1, 10_000_000, integer=True)
-        check_range("chunk", self.chunk, 2, 1_000_000, integer=True)
-        check_range("settle_max", self.settle_max, 1, 10_000_000, integer=True)
-        check_range("conv_tol", self.conv_tol, 0.0, 1e-3, lo_open=True)
-        check_range("loose_tol", self.loose_tol, 0.0, 0.5, lo_open=True)
-        check_range("min_contraction", self.min_contraction, 0.0, 10.0, lo_open=True)
-        check_range("transient_tol", self.transient_tol, 0.0, 1.0, lo_open=True)
-        check_range("size_floor", self.size_floor, 0.0, 1.0, lo_open=True)
-        check_range("plateau_chunks", self.plateau_chunks, 1, 1000, integer=True)
-        check_range("max_rounds", self.max_rounds, 1, 100, integer=True)
-        check_range("lyap_periods", self.lyap_periods, 2, 10_000_000, integer=True)
-        check_range("lyap_renorm", self.lyap_renorm, 1, 1000, integer=True)
-        check_range("lyap_d0", self.lyap_d0, 0.0, 1e-3, lo_open=True)
-        check_range("chaos_threshold", self.chaos_threshold, 0.0, 10.0, lo_open=True)
-        check_range("zero_one_c", self.zero_one_c, 1, 10000, integer=True)
-        check_range("seed", self.seed, 0, 2**63 - 1, integer=True)
+        for name, lo, hi, integer in _RANGES:
+            check_range(name, getattr(self, name), lo, hi, integer=integer, lo_open=not integer)
         if self.loose_tol < self.conv_tol:
             raise ParameterError(
                 f"loose_tol = {self.loose_tol} must be >= conv_tol = {self.conv_tol}", "loose_tol")
@@ -205,6 +196,7 @@ class ClassifySettings:
                 f"[chunk + window + k_max = {self.chunk + need}, ...)", "lyap_periods")
 
     def as_dict(self) -> dict:
+        """The settings as a plain dict (stored in dataset attributes)."""
         return asdict(self)
 
     @classmethod
@@ -253,86 +245,6 @@ class Classification:
         return out
 
 
-# --------------------------------------------------------------------------- #
-# Recurrence tests
-# --------------------------------------------------------------------------- #
-def recurrence_residuals(samples: np.ndarray, k_max: int, window: int,
-                         size_floor: float = 1e-3):
-    """Residuals d_k (k = 1 .. k_max) and scale of the last ``window`` samples.
-
-    ``samples`` is (n, K, 2) (or (K, 2)) with K >= window + k_max; returns
-    ``(d, scale)`` with d of shape (n, k_max) (NaN where samples are not finite)
-    and scale = max(|q|, |q'|, ptp q, ptp q', ``size_floor``) over the window.
-    """
-    x = np.asarray(samples, dtype=float)
-    single = x.ndim == 2
-    if single:
-        x = x[None]
-    n, K, _ = x.shape
-    if K < window + k_max:
-        raise ParameterError(f"samples: {K} samples, need window + k_max = {window + k_max}",
-                             "samples")
-    tail = x[:, K - window:]
-    d = np.empty((n, k_max))
-    for k in range(1, k_max + 1):
-        d[:, k - 1] = np.max(np.abs(tail - x[:, K - window - k:K - k]), axis=(1, 2))
-    scale = np.maximum(np.max(np.abs(tail), axis=(1, 2)),
-                       np.max(np.ptp(tail, axis=1), axis=1))
-    scale = np.maximum(scale, size_floor)
-    bad = ~np.all(np.isfinite(x[:, K - window - k_max:]), axis=(1, 2))
-    d[bad] = np.nan
-    scale[bad] = np.nan
-    return (d[0], scale[0]) if single else (d, scale)
-
-
-def detect_period(d_now, d_prev, scale, span: int, s: ClassifySettings, lyap=None):
-    """Smallest k passing the period test of the module docstring, per trajectory.
-
-    ``d_now``, ``d_prev``: (n, k_max) residuals now and ``span`` periods earlier
-    (``d_prev`` may be None: only the converged test is then applied).  ``lyap``
-    (optional, per trajectory): the largest exponent; a clearly negative one
-    (< -min_contraction) vouches for contraction where the residual sits at a
-    noise floor above ``conv_tol`` (e.g. orbits with a near-grazing impact).
-    Returns ``(k, converged, contracting)``: k = 0 where no k passes;
-    ``contracting`` is the smallest k whose residual is shrinking at the
-    ``min_contraction`` rate (0 if none) - "still converging".
-    """
-    d_now = np.atleast_2d(d_now)
-    n, kmax = d_now.shape
-    scale = np.atleast_1d(scale)
-    if d_prev is not None:
-        d_prev = np.atleast_2d(d_prev)
-    k_out = np.zeros(n, np.int64)
-    conv = np.zeros(n, bool)
-    contracting = np.zeros(n, np.int64)
-    shrink = math.exp(-s.min_contraction * span)
-    for i in range(n):
-        if not np.isfinite(scale[i]):
-            continue
-        tight = s.conv_tol * scale[i]
-        loose = s.loose_tol * scale[i]
-        small = s.transient_tol * scale[i]
-        attracting = lyap is not None and np.atleast_1d(lyap)[i] < -s.min_contraction
-        first = 0  # smallest k whose residual is shrinking
-        for k in range(1, kmax + 1):
-            dk = d_now[i, k - 1]
-            shrinking = (d_prev is not None and tight < dk <= small
-                         and dk <= shrink * d_prev[i, k - 1])
-            if shrinking and first == 0:
-                first = k
-            if first and first < k:
-                break  # a transient of a shorter period is still decaying
-            if dk <= tight:
-                k_out[i] = k
-                conv[i] = True
-                break
-            if d_prev is not None and dk <= loose and (shrinking or attracting):
-                k_out[i] = k
-                break
-        contracting[i] = first
-    return k_out, conv, contracting
-
-
 def regime_of(k: int, impacts_per_cycle: int) -> int:
     """Regime code of a period-k orbit with ``impacts_per_cycle`` impacts per k periods."""
     if k == 1:
@@ -343,292 +255,8 @@ def regime_of(k: int, impacts_per_cycle: int) -> int:
 
 
 # --------------------------------------------------------------------------- #
-# Continuous state and the Benettin run
-# --------------------------------------------------------------------------- #
-@njit(cache=True)
-def _sgn(x):
-    return 1.0 if x > 0.0 else (-1.0 if x < 0.0 else 0.0)
-
-
-@njit(cache=True)
-def _to_cont(model, mode, x0, x1, parity, K, p):
-    """Continuous (s, v) of a native state (module docstring)."""
-    if model == MODEL2:
-        return x0, x1
-    if model == RK:
-        z = parity * (x0 - p[P_QI])
-        zd = parity * x1
-        side = parity
-    else:
-        z = x0
-        zd = x1
-        side = 1.0 - 2.0 * (mode & 1)
-    sz = _sgn(z) if z != 0.0 else side
-    szv = sz * _sgn(zd)
-    return z, zd / (1.0 - K * szv)
-
-
-@njit(cache=True)
-def _from_cont(model, s, v, K, p):
-    """Native (mode, x0, x1) and unfolding parity of a continuous (s, v)."""
-    ss = 1.0 if s > 0.0 else (-1.0 if s < 0.0 else (1.0 if v >= 0.0 else -1.0))
-    if model == MODEL2:
-        mode = (0 if ss > 0.0 else 1) | (0 if v >= 0.0 else 2)
-        return mode, s, v, 1.0
-    zd = v * (1.0 - K * ss * _sgn(v))
-    if model == RK:
-        return 0, ss * s + p[P_QI], ss * zd, ss
-    return (0 if ss > 0.0 else 1), s, zd, 1.0
-
-
-@njit(cache=True)
-def _final_run(model, p, K, q0, dq0, periods, renorm, d0, N, table, max_events,
-               strobe, imp_count, res):
-    """One reference trajectory from physical (q0, q0') for ``periods`` periods,
-    with a Benettin companion; fills strobe (periods + 1, 2), per-period impact
-    counts and the result vector ``res`` (see _R_*)."""
-    T = 2.0 * math.pi / p[P_NU]
-    mode, x0, x1 = initial_state(model, q0, dq0, p)
-    parity = 1.0
-    s, v = _to_cont(model, mode, x0, x1, parity, K, p)
-    u0 = d0 / math.sqrt(2.0)
-    ym, y0, y1, ypar = _from_cont(model, s + u0, v + u0, K, p)
-    cap = 4096 * renorm + 64
-    seg = np.empty((renorm + 1, 2))
-    nostrobe = np.empty((0, 2))
-    imp_t = np.empty(cap)
-    nodense = np.empty((0, 5))
-    strobe[0, 0], strobe[0, 1] = to_physical(model, mode, x0, x1, p)
-    for j in range(periods):
-        imp_count[j] = 0
-    log_sum = 0.0
-    log_1 = 0.0
-    log_2 = 0.0
-    half = periods // 2
-    n_lost = 0
-    n_imp = 0
-    status = STATUS_OK
-    tau_end = periods * T
-    done = 0
-    while done < periods:
-        m = min(renorm, periods - done)
-        out = integrate_kernel(model, p, mode, x0, x1, m * N, N, table,
-                               seg, imp_t, imp_t, imp_t, nodense, max_events)
-        for j in range(1, m + 1):
-            strobe[done + j, 0] = seg[j, 0]
-            strobe[done + j, 1] = seg[j, 1]
-        ni = out[5]
-        n_imp += ni
-        for j in range(min(ni, cap)):
-            kk = done + int(imp_t[j] / T)
-            if kk >= done + m:
-                kk = done + m - 1
-            imp_count[kk] += 1
-        if ni > cap:  # chatter beyond the buffer: book the rest on the last period
-            imp_count[done + m - 1] += ni - cap
-        if out[0] != STATUS_OK:
-            status = out[0]
-            tau_end = done * T + out[1]
-            for j in range(int(out[1] / T) + 1, m + 1):
-                strobe[done + j, 0] = np.nan
-                strobe[done + j, 1] = np.nan
-            for j in range(done + m + 1, periods + 1):
-                strobe[j, 0] = np.nan
-                strobe[j, 1] = np.nan
-            break
-        mode, x0, x1 = out[2], out[3], out[4]
-        if model == RK and ni % 2 == 1:
-            parity = -parity
-        outy = integrate_kernel(model, p, ym, y0, y1, m * N, N, table,
-                                nostrobe, imp_t, imp_t, imp_t, nodense, max_events)
-        s, v = _to_cont(model, mode, x0, x1, parity, K, p)
-        if outy[0] != STATUS_OK:
-            n_lost += 1  # companion capsized or overflowed: re-seed, interval not counted
-            ds = u0
-            dv = u0
-            dist = d0
-        else:
-            if model == RK and outy[5] % 2 == 1:
-                ypar = -ypar
-            ys, yv = _to_cont(model, outy[2], outy[3], outy[4], ypar, K, p)
-            ds = ys - s
-            dv = yv - v
-            dist = math.sqrt(ds * ds + dv * dv)
-            if dist < d0 * 1e-12:  # collapsed (sticking): bounded superstable step
-                g = math.log(1e-12)
-                ds = u0
-                dv = u0
-                dist = d0
-            else:
-                g = math.log(dist / d0)
-            log_sum += g
-            if done + m <= half:
-                log_1 += g
-            else:
-                log_2 += g
-        ym, y0, y1, ypar = _from_cont(model, s + d0 * ds / dist, v + d0 * dv / dist, K, p)
-        done += m
-    res[_R_STATUS] = status
-    res[_R_TEND] = tau_end
-    res[_R_DONE] = done
-    res[_R_LOG] = log_sum
-    res[_R_LOG1] = log_1
-    res[_R_LOG2] = log_2
-    res[_R_NLOST] = n_lost
-    res[_R_NIMP] = n_imp
-
-
-@njit(parallel=True, cache=True)
-def _final_batch(model, p, K, q0s, dq0s, periods, renorm, d0, N, table, max_events,
-                 strobe, imp_count, res):
-    for i in prange(q0s.shape[0]):
-        _final_run(model, p, K, q0s[i], dq0s[i], periods, renorm, d0, N, table, max_events,
-                   strobe[i], imp_count[i], res[i])
-
-
-def _model_K(params: RollParams) -> float:
-    r = params.restitution
-    return (1.0 - r) / (1.0 + r)
-
-
-def continuous_state(params: RollParams, mode: int, x0: float, x1: float,
-                     parity: float = 1.0) -> tuple[float, float]:
-    """The continuous (s, v) the Lyapunov method uses for a native state."""
-    return _to_cont(params.model_id, int(mode), float(x0), float(x1), float(parity),
-                    _model_K(params), params.kernel_params())
-
-
-def _run_final(params, q0, dq0, periods, numerics, renorm, d0, threads):
-    n = q0.size
-    strobe = np.full((n, periods + 1, 2), np.nan)
-    imp_count = np.zeros((n, periods), np.int64)
-    res = np.zeros((n, _N_R))
-    if n:
-        set_threads(threads)
-        N = numerics.steps_per_period
-        _final_batch(params.model_id, params.kernel_params(), _model_K(params),
-                     np.ascontiguousarray(q0, float), np.ascontiguousarray(dq0, float),
-                     periods, renorm, d0, N, sine_table(N),
-                     numerics.max_events_per_step, strobe, imp_count, res)
-    return strobe, imp_count, res
-
-
-def lyapunov(params: RollParams, q0: float, dq0: float, periods: int,
-             numerics: Numerics = Numerics(), renorm: int = 1, d0: float = 1e-8) -> dict:
-    """Largest Lyapunov exponent per forcing period over ``periods`` periods from
-    (q0, q0') (Benettin two-trajectory method, no transient discarded).
-
-    Returns ``{"lyapunov", "first_half", "second_half", "status", "strobe"}``;
-    the halves are the exponents of the two halves of the run.
-    """
-    periods = check_periods("periods", periods, 2)
-    check_range("renorm", renorm, 1, 1000, integer=True)
-    check_range("d0", d0, 0.0, 1e-3, lo_open=True)
-    q0a, dq0a = _check_ic(params, [q0], [dq0])
-    strobe, _, res = _run_final(params, q0a, dq0a, periods, numerics, renorm, d0, 1)
-    r = res[0]
-    done = max(int(r[_R_DONE]), 1)
-    half = periods // 2
-    return {
-        "lyapunov": r[_R_LOG] / done,
-        "first_half": r[_R_LOG1] / max(min(done, half), 1),
-        "second_half": r[_R_LOG2] / max(done - half, 1),
-        "status": int(r[_R_STATUS]),
-        "strobe": strobe[0],
-    }
-
-
-# --------------------------------------------------------------------------- #
-# 0-1 test for chaos
-# --------------------------------------------------------------------------- #
-@njit(cache=True)
-def _zero_one(phi, cs, n_cut):
-    N = phi.shape[0]
-    mean = 0.0
-    for j in range(N):
-        mean += phi[j]
-    mean /= N
-    nc = cs.shape[0]
-    kc = np.empty(nc)
-    pc = np.empty(N + 1)
-    qc = np.empty(N + 1)
-    D = np.empty(n_cut)
-    xi_mean = 0.5 * (n_cut + 1)
-    xi_var = 0.0
-    for n in range(1, n_cut + 1):
-        xi_var += (n - xi_mean) ** 2
-    for ic in range(nc):
-        c = cs[ic]
-        pc[0] = 0.0
-        qc[0] = 0.0
-        for j in range(N):
-            pc[j + 1] = pc[j] + phi[j] * math.cos((j + 1) * c)
-            qc[j + 1] = qc[j] + phi[j] * math.sin((j + 1) * c)
-        m_max = 0.0
-        d_max = 0.0
-        for n in range(1, n_cut + 1):
-            acc = 0.0
-            cnt = N - n_cut
-            for j in range(cnt):
-                dp = pc[j + n] - pc[j]
-                dq = qc[j + n] - qc[j]
-                acc += dp * dp + dq * dq
-            M = acc / cnt
-            vosc = mean * mean * (1.0 - math.cos(n * c)) / (1.0 - math.cos(c))
-            D[n - 1] = M - vosc
-            m_max = max(m_max, abs(M))
-            d_max = max(d_max, abs(D[n - 1]))
-        if d_max <= 1e-9 * (m_max + 1e-300):
-            kc[ic] = 0.0  # bounded exactly by the oscillatory term: periodic data
-            continue
-        d_mean = 0.0
-        for n in range(n_cut):
-            d_mean += D[n]
-        d_mean /= n_cut
-        cov = 0.0
-        d_var = 0.0
-        for n in range(n_cut):
-            cov += (n + 1 - xi_mean) * (D[n] - d_mean)
-            d_var += (D[n] - d_mean) ** 2
-        kc[ic] = cov / math.sqrt(xi_var * d_var) if d_var > 0.0 else 0.0
-    return np.median(kc)
-
-
-def zero_one_test(phi, n_c: int = 64, seed: int = 12345) -> float:
-    """Gottwald-Melbourne 0-1 test (correlation method, 2009) of a scalar series.
-
-    ``phi``: one sample per forcing period (at least 20 finite values).
-    Frequencies c are drawn uniformly from (pi/5, 4 pi/5) with ``seed``;
-    n_cut = N/10; returns the median of K_c (about 0: regular, about 1: chaotic).
-    """
-    phi = np.asarray(phi, dtype=float)
-    phi = phi[np.isfinite(phi)]
-    if phi.size < 20:
-        raise ParameterError(f"phi has {phi.size} finite samples, need at least 20", "phi")
-    rng = np.random.default_rng(seed)
-    cs = rng.uniform(math.pi / 5.0, 4.0 * math.pi / 5.0, int(n_c))
-    n_cut = max(phi.size // 10, 2)
-    return float(_zero_one(phi, cs, n_cut))
-
-
-# --------------------------------------------------------------------------- #
 # The classifier
 # --------------------------------------------------------------------------- #
-def _check_ic(params, q0, dq0):
-    q0 = np.ascontiguousarray(q0, dtype=float).ravel()
-    dq0 = np.ascontiguousarray(dq0, dtype=float).ravel()
-    if q0.shape != dq0.shape:
-        raise ParameterError("q0 and dq0 must have the same length", "q0")
-    if not (np.all(np.isfinite(q0)) and np.all(np.isfinite(dq0))):
-        raise ParameterError("q0 and dq0 must be finite", "q0")
-    if q0.size and (np.any(q0 < params.qi) or np.any(q0 >= params.q_capsize)):
-        raise ParameterError(
-            f"q0 out of range: allowed [qi, q_capsize) = [{params.qi}, {params.q_capsize})", "q0")
-    if q0.size and np.any(np.abs(dq0) > 10.0):
-        raise ParameterError("dq0 out of range: allowed [-10, 10]", "dq0")
-    return q0, dq0
-
-
 def _settle(params, state, periods_done, budget, plateau_stop, numerics, s, threads):
     """Adaptive settling (step 2) of the trajectories at physical ``state`` (n, 2),
     each for at most ``budget[i]`` periods; a plateau ends it only where
@@ -664,7 +292,7 @@ def _settle(params, state, periods_done, budget, plateau_stop, numerics, s, thre
         periods_done[ok] += C
         used[ok] += C
         d, scale = recurrence_residuals(samples, s.k_max, s.window, s.size_floor)
-        k, conv, contracting = detect_period(d, d_last[ok], scale, C, s)
+        k, conv, contracting = period_test(d, d_last[ok], scale, C, s)
         settled[ok] = (k > 0) | (contracting > 0)
         d_last[ok] = d
         r = np.nanmin(d, axis=1) / scale
@@ -704,7 +332,7 @@ def classify_batch(params: RollParams, q0, dq0, numerics: Numerics = Numerics(),
     if not isinstance(s, ClassifySettings):
         raise ParameterError("settings must be a ClassifySettings", "settings")
     check_range("n_samples", n_samples, 1, s.lyap_periods + 1, integer=True)
-    q0, dq0 = _check_ic(params, q0, dq0)
+    q0, dq0 = check_initial_conditions(params, q0, dq0)
     n = q0.size
     L = s.lyap_periods
     T = params.period
@@ -774,19 +402,19 @@ def classify_batch(params: RollParams, q0, dq0, numerics: Numerics = Numerics(),
             continue
         settle_periods[idx] = periods_done[idx]
         # 3. final run with the Benettin companion
-        strobe, imp_count, rr = _run_final(params, state[idx, 0], state[idx, 1], L, numerics,
+        strobe, imp_count, rr = final_run(params, state[idx, 0], state[idx, 1], L, numerics,
                                            s.lyap_renorm, s.lyap_d0, threads)
-        done = rr[:, _R_DONE].astype(np.int64)
+        done = rr[:, R_DONE].astype(np.int64)
         half = L // 2
-        lyap[idx] = rr[:, _R_LOG] / np.maximum(done, 1)
-        first_half = rr[:, _R_LOG1] / np.maximum(np.minimum(done, half), 1)
-        second = rr[:, _R_LOG2] / np.maximum(done - half, 1)
+        lyap[idx] = rr[:, R_LOG] / np.maximum(done, 1)
+        first_half = rr[:, R_LOG1] / np.maximum(np.minimum(done, half), 1)
+        second = rr[:, R_LOG2] / np.maximum(done - half, 1)
         spread[idx] = np.where(done > half, np.abs(first_half - second), np.nan)
         periods_done[idx] += done
-        fst = rr[:, _R_STATUS].astype(np.int8)
+        fst = rr[:, R_STATUS].astype(np.int8)
         fail = fst != STATUS_OK
         status[idx] = fst
-        capsize_time[idx[fail]] = settle_periods[idx[fail]] * T + rr[fail, _R_TEND]
+        capsize_time[idx[fail]] = settle_periods[idx[fail]] * T + rr[fail, R_TEND]
         for j in np.flatnonzero(fail & (fst == STATUS_CAPSIZED)):
             i = idx[j]
             if plat[j] or was_nonperiodic[i]:  # capsized out of a non-converging set
@@ -804,7 +432,7 @@ def classify_batch(params: RollParams, q0, dq0, numerics: Numerics = Numerics(),
                                             s.size_floor)
         d_prev, _ = recurrence_residuals(sub[:, L + 1 - s.chunk - need:L + 1 - s.chunk],
                                          s.k_max, s.window, s.size_floor)
-        k, conv, contracting = detect_period(d_now, d_prev, scale, s.chunk, s, lyap[ii])
+        k, conv, contracting = period_test(d_now, d_prev, scale, s.chunk, s, lyap[ii])
         samples[ii] = sub[:, L + 1 - n_samples:]
         budget_left = periods_done[ii] < s.settle_max
         for j, i in enumerate(ii):

@@ -1,7 +1,7 @@
 """The regime vocabulary (thesis legends) and regime targets, without numerics.
 
 Kept apart from :mod:`roll.analysis.classify` so that code which only names regimes (the
-config checks of :mod:`roll.pipeline.figures`, tables) does not import the integrator -
+config checks of :mod:`roll.pipeline.responses`, tables) does not import the integrator -
 the workflow reruns a rule whenever a module it imports changes.
 """
 from __future__ import annotations

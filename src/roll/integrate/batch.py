@@ -19,8 +19,9 @@ import numba
 import numpy as np
 from numba import njit, prange
 
-from roll.integrate.kernel import initial_state, integrate_kernel, sine_table
+from roll.integrate.kernel import initial_state, integrate_kernel
 from roll.integrate.lanes import lanes_kernel
+from roll.integrate.rk4 import sine_table
 from roll.params import P_NU, Numerics, ParameterError, RollParams, check_periods
 
 
@@ -58,6 +59,7 @@ def _batch_kernel(model, p, q0s, dq0s, n_steps, N, table, max_events, keep,
 
 @dataclass
 class BatchResult:
+    """Outcome of :func:`run_batch`, one row per initial condition."""
     status: np.ndarray  # int8, see roll.integrate.kernel.STATUS_MEANINGS
     tau_end: np.ndarray  # capsize time where status == capsized, else end of run
     n_impacts: np.ndarray
@@ -68,10 +70,12 @@ class BatchResult:
 
     @property
     def capsized(self) -> np.ndarray:
+        """Capsize flags."""
         return self.status == 1
 
 
 def set_threads(threads: int) -> int:
+    """Set numba's thread count (capped at ``NUMBA_NUM_THREADS``); returns it."""
     if isinstance(threads, bool) or not isinstance(threads, (int, np.integer)) or threads < 1:
         raise ParameterError(f"threads = {threads!r} is out of range: allowed [1, {numba.config.NUMBA_NUM_THREADS}]", "threads")
     threads = min(int(threads), numba.config.NUMBA_NUM_THREADS)

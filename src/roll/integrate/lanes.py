@@ -3,11 +3,11 @@
 All lanes of a block share the forcing phase (the step index modulo N), so the
 stage values of sin(nu tau) are scalars read once from the table and the RK4
 stage arithmetic runs as a vectorisable loop over lanes (the *fast path*).  A
-lane goes through the scalar event-handling step :func:`roll.integrate.kernel._advance_step`
+lane goes through the scalar event-handling step :func:`roll.integrate.kernel.advance_step`
 (the *slow path*) whenever the scalar kernel's own candidate test
 (:func:`_exact_candidate`) says an event could happen in the step.  Two cheaper
 tests, each a superset of it, pick the lanes to test: a branch-free screen in the
-fast path (:func:`_screen`, signs only) and, for the lanes it flags, a scalar bound
+fast path (the model's :func:`roll.models.screen`, signs only) and, for the lanes it flags, a scalar bound
 on the Hermite minimum (:func:`_maybe_candidate`).  So a lane's result is
 bit-identical to the scalar kernel's whatever the lane width or thread count.
 Lanes that capsize or finish are retired and refilled with the next initial
@@ -38,13 +38,13 @@ from numba.cpython.unsafe.numbers import trailing_zeros
 from numba.extending import intrinsic
 
 from roll import models as M
+from roll.integrate.events import hermite_extremum, surface_coeffs, surface_values
 from roll.integrate.kernel import (
     F_K0, F_K1, F_TEND, F_X0, F_X1, I_MODE, I_NIMP, I_NSTICK, I_STATUS, I_STUCK,
-    STATUS_OK, _advance_step, _hermite_extremum, _rk4, _surface_coeffs, _surface_values,
-    init_state, initial_state,
+    STATUS_OK, advance_step, init_state, initial_state,
 )
-from roll.models.common import sign_of
-from roll.params import P_K, P_NU, P_QCAP, P_QI
+from roll.integrate.rk4 import rk4
+from roll.params import P_NU
 
 W = 16  # lanes per chunk (4 AVX2 / 2 AVX-512 vectors of float64)
 # fields of a chunk in S, W values each: two (x0, x1, k0, k1) buffers, mode
@@ -97,71 +97,17 @@ def _keep_alive(a, b, c):
     return a.size + b.size + c.size
 
 
-@njit(cache=True, inline="always")
-def _screen(model, mode, x0, x1, y0, y1, k0, k1, e0, e1, p):
-    """Cheap, branch-free superset of the scalar kernel's candidate tests
-    (:func:`_exact_candidate`) over every surface, capsize included.
-
-    The surfaces are those :func:`_screen_valid` checks: with ``g = c0 x0 + c1 x1
-    + c2`` and a coefficient that is exactly zero, the zero term is +-0 for finite
-    states and then changes no value and no comparison with 0, so each test below
-    is the kernel's own test on the same numbers, written without the zero terms;
-    for a non-finite state the kernel's tests are all false.  The slope tests use
-    the sign of c . k instead of (c . k) H (H > 0), and "d0 < 0 < d1 on a surface"
-    (an interior minimum of g, a grazing candidate) is widened to "the sign of the
-    surface speed changes" on the barrier and capsize surfaces (minimum of q,
-    maximum of q: one test for both).  States of idle lanes are NaN: every test is
-    false."""
-    qcap = p[P_QCAP]
-    if model == M.RK:
-        # g = q - q_i (barrier), q_cap - q (capsize); q = x0, q' = x1 = k0
-        return ((y0 < p[P_QI]) | (x0 <= p[P_QI]) | (y0 > qcap) | (x0 >= qcap)
-                | ((k0 < 0.0) ^ (e0 < 0.0)))
-    s = sign_of(mode, 0)
-    # g = sigma x0 (barrier), (q_cap - q_i) - sigma x0 (capsize)
-    c2 = qcap - p[P_QI]
-    a0 = s * x0
-    a1 = s * y0
-    f = ((a1 < 0.0) | (a0 <= 0.0) | (a1 > c2) | (a0 >= c2)
-         | ((s * k0 < 0.0) ^ (s * e0 < 0.0)))
-    if model == M.MODEL2:
-        # g = sgn(v) v (turning point) when K != 0, else the constant 1
-        sv = sign_of(mode, 1)
-        f |= (p[P_K] != 0.0) & ((sv * y1 < 0.0) | (sv * x1 <= 0.0)
-                                | ((sv * k1 < 0.0) & (sv * e1 > 0.0)))
-    return f
-
-
-@njit(cache=True)
-def _screened_surface(model, mode, k, ns, p):
-    """The coefficients (c0, c1, c2) of surface k (k = ns: capsize) that
-    :func:`_screen` is written for."""
-    s = sign_of(mode, 0)
-    if model == M.RK:
-        if k == 0:
-            return 1.0, 0.0, -p[P_QI]
-        return -1.0, 0.0, p[P_QCAP]
-    if k == ns:
-        return -s, 0.0, p[P_QCAP] - p[P_QI]
-    if k == 0:
-        return s, 0.0, 0.0
-    if p[P_K] != 0.0:  # model2's turning point
-        return 0.0, sign_of(mode, 1), 0.0
-    return 0.0, 0.0, 1.0
-
-
 @njit(cache=True)
 def _screen_valid(model, p):
-    """Whether the model's switching surfaces are, in every mode, those
-    :func:`_screen` is written for.  If not (a model was changed), the lane kernel
-    puts every lane through the exact test at every step: slower, still exact."""
+    """Whether the model's switching surfaces are, in every mode, those its screen
+    (:func:`roll.models.screen`) is written for (:func:`roll.models.screened_surface`).
+    If not (a model was changed), the lane kernel puts every lane through the exact
+    test at every step: slower, still exact."""
     ns = M.n_surfaces(model)
-    if ns != (2 if model == M.MODEL2 else 1):
-        return False
     for mode in range(4):
         for k in range(ns + 1):
-            c = _surface_coeffs(model, mode, k, ns, p)
-            w = _screened_surface(model, mode, k, ns, p)
+            c = surface_coeffs(model, mode, k, ns, p)
+            w = M.screened_surface(model, mode, k, p)
             if c[0] != w[0] or c[1] != w[1] or c[2] != w[2]:
                 return False
     return True
@@ -174,13 +120,13 @@ def _maybe_candidate(model, mode, ns, x0, x1, y0, y1, k0, k1, e0, e1, H, p):
     It is the exact test with the cubic Hermite minimum replaced by a bound: with
     d0 < 0 < d1 the Hermite basis gives g(t) >= min(g0, g1) - (4/27)(|d0| + |d1|)
     on [0, 1], and the rounding error of evaluating the cubic in
-    :func:`roll.integrate.kernel._hermite_extremum` is below 1e-13 (|g0| + |g1| + |d0| +
+    :func:`roll.integrate.events.hermite_extremum` is below 1e-13 (|g0| + |g1| + |d0| +
     |d1|), so where min(g0, g1) > (|d0| + |d1|) / 4 + 1e-12 (|g0| + |g1|) the
     computed minimum is positive and the exact test is false.  This rejects the
     turning points of q far from both surfaces (screened, as the screen only
     looks at signs) without the Hermite root solve."""
     for k in range(ns + 1):
-        _, _, _, g0, g1, d0, d1 = _surface_values(model, mode, k, ns, x0, x1, y0, y1,
+        _, _, _, g0, g1, d0, d1 = surface_values(model, mode, k, ns, x0, x1, y0, y1,
                                                   k0, k1, e0, e1, H, p)
         if (g0 <= 0.0 and d0 < 0.0 and k < ns) or g1 < 0.0:
             return True
@@ -193,12 +139,12 @@ def _maybe_candidate(model, mode, ns, x0, x1, y0, y1, k0, k1, e0, e1, H, p):
 @njit(cache=True)
 def _exact_candidate(model, mode, k, ns, x0, x1, y0, y1, k0, k1, e0, e1, H, p):
     """The scalar kernel's own test for a crossing candidate on surface k."""
-    _, _, _, g0, g1, d0, d1 = _surface_values(model, mode, k, ns, x0, x1, y0, y1,
+    _, _, _, g0, g1, d0, d1 = surface_values(model, mode, k, ns, x0, x1, y0, y1,
                                               k0, k1, e0, e1, H, p)
     if (g0 <= 0.0 and d0 < 0.0 and k < ns) or g1 < 0.0:
         return True
     if d0 < 0.0 and d1 > 0.0 and g0 > 0.0:
-        tm, gm = _hermite_extremum(g0, g1, d0, d1, True)
+        tm, gm = hermite_extremum(g0, g1, d0, d1, True)
         return tm > 0.0 and gm < 0.0
     return False
 
@@ -214,13 +160,13 @@ def _chunk_loop(model, p, S, b, src, dst, H, s2, s3):
         x1 = S[b + (src + 1) * W + j]
         k0 = S[b + (src + 2) * W + j]
         k1 = S[b + (src + 3) * W + j]
-        y0, y1 = _rk4(model, m, x0, x1, H, k0, k1, s2, s3, p)
+        y0, y1 = rk4(model, m, x0, x1, H, k0, k1, s2, s3, p)
         e0, e1 = M.rhs(model, m, y0, y1, s3, p)
         S[b + dst * W + j] = y0
         S[b + (dst + 1) * W + j] = y1
         S[b + (dst + 2) * W + j] = e0
         S[b + (dst + 3) * W + j] = e1
-        f = _screen(model, m, x0, x1, y0, y1, k0, k1, e0, e1, p)
+        f = M.screen(model, m, x0, x1, y0, y1, k0, k1, e0, e1, p)
         nf |= (1 << j) if f else 0
     return nf
 
@@ -453,7 +399,7 @@ def _run_block(model, p, q0s, dq0s, order, start, stop, stride, n_steps, N, tabl
                     fst1[F_X1] = S[b + (cur + 1) * W + j]
                     fst1[F_K0] = S[b + (cur + 2) * W + j]
                     fst1[F_K1] = S[b + (cur + 3) * W + j]
-                    _advance_step(model, p, nb - lane_n0[l], N, tbl, ist1, fst1, none,
+                    advance_step(model, p, nb - lane_n0[l], N, tbl, ist1, fst1, none,
                                   none, none, max_events)
                     for c6 in range(6):
                         ist[l, c6] = ist1[c6]

@@ -1,4 +1,9 @@
-"""One trajectory of any model, from physical initial conditions to a dataset."""
+"""One trajectory of any model, from physical initial conditions to a dataset.
+
+:func:`simulate` runs the scalar kernel (:mod:`roll.integrate.kernel`) with dense
+output; :func:`trajectory_dataset` writes the result with CF attributes, the
+native state under the model's own names (:func:`roll.models.native_names`).
+"""
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -11,14 +16,17 @@ from roll.integrate.kernel import (
     STATUS_MEANINGS,
     initial_state,
     integrate_kernel,
-    sine_table,
 )
-from roll.models import to_physical
+from roll.integrate.rk4 import sine_table
+from roll.io import var_attrs
+from roll.models import native_names, to_physical
 from roll.params import Numerics, ParameterError, RollParams, check_periods
 
 
 @dataclass
 class Trajectory:
+    """One integrated trajectory: outcome, Poincare samples, impacts, dense output."""
+
     params: RollParams
     numerics: Numerics
     q0: float
@@ -39,18 +47,22 @@ class Trajectory:
 
     @property
     def capsized(self) -> bool:
+        """Whether the trajectory capsized."""
         return self.status == STATUS_CAPSIZED
 
     @property
     def h(self) -> float:
+        """The grid step (2 pi / nu) / N."""
         return self.params.period / self.numerics.steps_per_period
 
     @property
     def tau(self) -> np.ndarray:
+        """Times of the dense output rows."""
         return np.arange(self.dense.shape[0]) * self.h
 
 
 def check_initial_condition(params: RollParams, q0: float, dq0: float) -> None:
+    """Raise :class:`ParameterError` unless q0 in [qi, q_capsize) and |dq0| <= 10."""
     for name, v in (("q0", q0), ("dq0", dq0)):
         if not np.isfinite(v):
             raise ParameterError(f"{name} must be finite, got {v!r}")
@@ -110,21 +122,6 @@ def simulate(
     )
 
 
-NATIVE_NAMES = {
-    "elastic": (("z", "Zhuravlev coordinate z"), ("dz", "Zhuravlev velocity z'")),
-    "model1": (("z", "Zhuravlev coordinate z"), ("dz", "Zhuravlev velocity z'")),
-    "eqdamp": (("z", "Zhuravlev coordinate z"), ("dz", "Zhuravlev velocity z'")),
-    "model2": (("s", "Ivanov coordinate s"), ("v", "Ivanov velocity v")),
-    "rk": (("q_native", "roll angle q (native)"), ("dq_native", "roll rate q' (native)")),
-}
-
-
-def _attrs(units, long_name, **kw):
-    d = {"units": units, "long_name": long_name}
-    d.update(kw)
-    return d
-
-
 def trajectory_dataset(traj: Trajectory, transient: int = 0) -> xr.Dataset:
     """CF-style dataset of a trajectory; dense series and Poincare samples keep
     only the periods after ``transient``."""
@@ -134,42 +131,42 @@ def trajectory_dataset(traj: Trajectory, transient: int = 0) -> xr.Dataset:
     i0 = transient * N
     data_vars = {
         "q_strobe": ("period", traj.strobe[transient:, 0],
-                     _attrs("1", "roll angle q at tau = k T (Poincare section)")),
+                     var_attrs("1", "roll angle q at tau = k T (Poincare section)")),
         "dq_strobe": ("period", traj.strobe[transient:, 1],
-                      _attrs("1", "roll rate q' at tau = k T (Poincare section)")),
-        "impact_time": ("impact", traj.impact_time, _attrs("1", "nondimensional time of impact")),
+                      var_attrs("1", "roll rate q' at tau = k T (Poincare section)")),
+        "impact_time": ("impact", traj.impact_time, var_attrs("1", "nondimensional time of impact")),
         "impact_velocity_pre": ("impact", traj.impact_pre,
-                                _attrs("1", "roll rate just before impact")),
+                                var_attrs("1", "roll rate just before impact")),
         "impact_velocity_post": ("impact", traj.impact_post,
-                                 _attrs("1", "roll rate just after impact")),
-        "status": ((), np.int8(traj.status), _attrs(
+                                 var_attrs("1", "roll rate just after impact")),
+        "status": ((), np.int8(traj.status), var_attrs(
             "1", "trajectory outcome", flag_values=np.arange(3, dtype=np.int8),
             flag_meanings=" ".join(STATUS_MEANINGS))),
-        "capsized": ((), np.int8(traj.capsized), _attrs(
+        "capsized": ((), np.int8(traj.capsized), var_attrs(
             "1", "capsize flag", flag_values=np.array([0, 1], dtype=np.int8),
             flag_meanings="safe capsized")),
         "capsize_time": ((), traj.tau_end if traj.capsized else np.nan,
-                         _attrs("1", "nondimensional time of capsize")),
-        "n_impacts": ((), np.int64(traj.n_impacts), _attrs("1", "number of impacts")),
-        "n_sticks": ((), np.int64(traj.n_sticks), _attrs("1", "number of sticking episodes")),
-        "stuck_time": ((), traj.stuck_time, _attrs("1", "total time stuck on the barrier")),
+                         var_attrs("1", "nondimensional time of capsize")),
+        "n_impacts": ((), np.int64(traj.n_impacts), var_attrs("1", "number of impacts")),
+        "n_sticks": ((), np.int64(traj.n_sticks), var_attrs("1", "number of sticking episodes")),
+        "stuck_time": ((), traj.stuck_time, var_attrs("1", "total time stuck on the barrier")),
     }
     coords = {
         "period": ("period", np.arange(transient, traj.periods + 1),
-                   _attrs("1", "forcing period index k (tau = k T)")),
+                   var_attrs("1", "forcing period index k (tau = k T)")),
     }
     if traj.dense is not None:
         d = traj.dense[i0:]
-        (n0, l0), (n1, l1) = NATIVE_NAMES[P.model]
+        (n0, l0), (n1, l1) = native_names(P.model)
         coords["tau"] = ("time", np.arange(i0, traj.dense.shape[0]) * traj.h,
-                         _attrs("1", "nondimensional time tau = omega_n t"))
+                         var_attrs("1", "nondimensional time tau = omega_n t"))
         data_vars.update({
-            "q": ("time", d[:, 0], _attrs("1", "roll angle q = phi / phi_c")),
-            "dq": ("time", d[:, 1], _attrs("1", "roll rate q' = dq/dtau")),
-            n0: ("time", d[:, 2], _attrs("1", l0)),
-            n1: ("time", d[:, 3], _attrs("1", l1)),
+            "q": ("time", d[:, 0], var_attrs("1", "roll angle q = phi / phi_c")),
+            "dq": ("time", d[:, 1], var_attrs("1", "roll rate q' = dq/dtau")),
+            n0: ("time", d[:, 2], var_attrs("1", l0)),
+            n1: ("time", d[:, 3], var_attrs("1", l1)),
             "mode": ("time", np.nan_to_num(d[:, 4], nan=-1).astype(np.int8),
-                     _attrs("1", "mode of the piecewise-smooth field (sign bits; -1 after capsize)")),
+                     var_attrs("1", "mode of the piecewise-smooth field (sign bits; -1 after capsize)")),
         })
     attrs = {k: v for k, v in P.as_dict().items()}
     attrs.update(

@@ -3,7 +3,8 @@
 For each safe trajectory the last K stroboscopic samples x_j = (q, q')(jT) are
 tested for recurrence x_j = x_{j-k}, k = 1 .. k_max in increasing order, at a
 tolerance ``tol = max(abs_tol, rel_tol * extent)`` where ``extent`` is the size of
-the sampled set; the smallest k that passes over the whole window is the period.
+the sampled set; the smallest k that passes over the whole window is the period
+(:func:`roll.analysis.periods.window_periods`).
 A periodic trajectory is represented by the cycle point with the smallest q
 (a canonical choice), its period and its impacts per period; trajectories with
 the same period, impact count and representative point (to ``match_tol``) are
@@ -18,7 +19,11 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
+
+from roll.analysis.periods import window_periods
+
+__all__ = ["LABEL_OUTSIDE", "LABEL_CAPSIZED", "LABEL_UNRESOLVED", "AttractorTable",
+           "label_attractors"]
 
 LABEL_OUTSIDE = -2
 LABEL_CAPSIZED = -1
@@ -27,54 +32,14 @@ LABEL_UNRESOLVED = 0
 
 @dataclass
 class AttractorTable:
+    """The distinct periodic attractors found by :func:`label_attractors` (label m + 1
+    is row m)."""
+
     period: np.ndarray  # (M,) int
     impacts_per_period: np.ndarray  # (M,) float
     q: np.ndarray  # (M,) representative stroboscopic point
     dq: np.ndarray
     count: np.ndarray  # (M,) number of initial conditions in the basin
-
-
-@njit(cache=True)
-def _detect(x, k_max, rel_tol, abs_tol):
-    K = x.shape[0]
-    if K < 2:
-        return 0
-    lo0 = hi0 = x[0, 0]
-    lo1 = hi1 = x[0, 1]
-    for j in range(K):
-        if not (np.isfinite(x[j, 0]) and np.isfinite(x[j, 1])):
-            return 0
-        lo0 = min(lo0, x[j, 0])
-        hi0 = max(hi0, x[j, 0])
-        lo1 = min(lo1, x[j, 1])
-        hi1 = max(hi1, x[j, 1])
-    tol = max(abs_tol, rel_tol * max(hi0 - lo0, hi1 - lo1))
-    for k in range(1, min(k_max, K // 2) + 1):
-        ok = True
-        for j in range(k, K):
-            if abs(x[j, 0] - x[j - k, 0]) > tol or abs(x[j, 1] - x[j - k, 1]) > tol:
-                ok = False
-                break
-        if ok:
-            return k
-    return 0
-
-
-@njit(cache=True)
-def _detect_all(strobe, safe, k_max, rel_tol, abs_tol):
-    out = np.zeros(strobe.shape[0], np.int32)
-    for i in range(strobe.shape[0]):
-        if safe[i]:
-            out[i] = _detect(strobe[i], k_max, rel_tol, abs_tol)
-    return out
-
-
-def detect_period(samples: np.ndarray, k_max: int = 32, rel_tol: float = 1e-3,
-                  abs_tol: float = 1e-4) -> int:
-    """Smallest k <= k_max with |x_j - x_{j-k}| <= tol for every j in the window,
-    or 0; tol = max(abs_tol, rel_tol * extent of the samples).  ``samples`` is
-    (K, 2); periods up to K // 2 can be detected."""
-    return int(_detect(np.ascontiguousarray(samples, dtype=float), k_max, rel_tol, abs_tol))
 
 
 def label_attractors(strobe: np.ndarray, impacts_window: np.ndarray, safe: np.ndarray,
@@ -94,7 +59,7 @@ def label_attractors(strobe: np.ndarray, impacts_window: np.ndarray, safe: np.nd
     counts: list[int] = []
     span = max(K - 1, 1)
     safe = np.asarray(safe, dtype=bool)
-    periods = _detect_all(np.ascontiguousarray(strobe, dtype=float), safe, k_max, rel_tol, abs_tol)
+    periods = window_periods(strobe, safe, k_max, rel_tol, abs_tol)
     labels[safe] = LABEL_UNRESOLVED
     period[:] = periods
     ipp[safe] = np.asarray(impacts_window)[safe] / span

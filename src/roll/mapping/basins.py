@@ -2,19 +2,31 @@
 stability fraction S_f.
 
 The grid is n x n over (z0, z0') = (q0 - q_i, q0') with z0 in [0, -2 q_i] and
-z0' in [-sqrt(2 H_g), sqrt(2 H_g)], end points included; a point is inside the
-grazing orbit when H = z0'^2/2 + V(q0) <= H_g.  Points outside are not integrated.
+z0' in [-sqrt(2 H_g), sqrt(2 H_g)], end points included
+(:func:`roll.mapping.sampling.basin_grid`); a point is inside the grazing orbit
+when H = z0'^2/2 + V(q0) <= H_g.  Points outside are not integrated.  A safe
+point is one that does not capsize within the run; S_f = safe / inside (the
+thesis's "stability fraction", an integrity measure in the sense of Soliman &
+Thompson, J. Sound Vib. 135 (1989) 453).  The safe trajectories are labelled by
+the attractor they reach (:func:`roll.mapping.attractors.label_attractors`),
+attractors numbered by decreasing basin size.  S_f over a (nu, a) grid, the
+integrity chart, is in :mod:`roll.mapping.charts`.
 """
 from __future__ import annotations
 
 import numpy as np
 import xarray as xr
 
-from roll.mapping.attractors import LABEL_CAPSIZED, LABEL_OUTSIDE, label_attractors
 from roll.integrate.batch import run_batch
 from roll.integrate.kernel import STATUS_MEANINGS
+from roll.io import var_attrs
+from roll.mapping.attractors import LABEL_CAPSIZED, LABEL_OUTSIDE, label_attractors
+from roll.mapping.sampling import basin_grid
 from roll.params import Numerics, ParameterError, RollParams, check_periods
-from roll.physics import grazing_energy, potential
+from roll.physics import grazing_energy
+
+__all__ = ["BASIN_OUTSIDE", "BASIN_SAFE", "BASIN_CAPSIZED", "BASIN_MEANINGS", "LABEL_OTHER",
+           "stability_fraction", "basin_sweep", "compute_basin", "convergence_study"]
 
 BASIN_OUTSIDE, BASIN_SAFE, BASIN_CAPSIZED = 0, 1, 2
 BASIN_MEANINGS = "outside_grazing_orbit safe capsized"
@@ -25,28 +37,12 @@ DEFAULT_WINDOW = 64
 DEFAULT_MAX_ATTRACTORS = 16
 
 
-def basin_grid(params: RollParams, n: int):
-    """Return (z0, dz0, inside) with inside[i, j] for (z0[i], dz0[j])."""
-    n = check_periods("n", n, 3, 4001)
-    hg = grazing_energy(params.qi, params.c3, params.c5)
-    vmax = np.sqrt(2.0 * hg)
-    z0 = np.linspace(0.0, -2.0 * params.qi, n)
-    dz0 = np.linspace(-vmax, vmax, n)
-    Z, D = np.meshgrid(z0, dz0, indexing="ij")
-    H = 0.5 * D**2 + potential(Z + params.qi, params.c3, params.c5)
-    return z0, dz0, H <= hg
-
-
 def stability_fraction(n_safe: int, n_inside: int) -> tuple[float, float]:
     """S_f = safe / inside and its sampling standard error sqrt(S(1-S)/N)."""
     if n_inside <= 0:
         raise ParameterError("no grid point lies inside the grazing orbit", "n")
     s = n_safe / n_inside
     return s, float(np.sqrt(s * (1.0 - s) / n_inside))
-
-
-def _attrs(units, long_name, **kw):
-    return {"units": units, "long_name": long_name, **kw}
 
 
 def _one_basin(params, z0, dz0, inside, periods, numerics, threads, window, max_attractors):
@@ -124,51 +120,51 @@ def basin_sweep(params: RollParams, a_values, n: int, periods: int,
     n_inside = int(inside.sum())
     ds = xr.Dataset(
         {
-            "basin": (grid, stack("basin"), _attrs(
+            "basin": (grid, stack("basin"), var_attrs(
                 "1", "safe basin over the grazing orbit",
                 flag_values=np.array([0, 1, 2], np.int8), flag_meanings=BASIN_MEANINGS)),
-            "capsize_time": (grid, stack("capsize_time"), _attrs("1", "nondimensional time to capsize")),
-            "n_impacts": (grid, stack("n_impacts"), _attrs(
+            "capsize_time": (grid, stack("capsize_time"), var_attrs("1", "nondimensional time to capsize")),
+            "n_impacts": (grid, stack("n_impacts"), var_attrs(
                 "1", "number of impacts before capsize or end of run",
                 comment="-1 outside the grazing orbit (not integrated)")),
-            "status": (grid, stack("status"), _attrs(
+            "status": (grid, stack("status"), var_attrs(
                 "1", "integrator outcome", flag_values=np.arange(-1, 3, dtype=np.int8),
                 flag_meanings="outside_grazing_orbit " + " ".join(STATUS_MEANINGS))),
-            "attractor": (grid, stack("attractor"), _attrs(
+            "attractor": (grid, stack("attractor"), var_attrs(
                 "1", "attractor reached (value of the attractor_id coordinate)",
                 flag_values=np.array([LABEL_OTHER, LABEL_OUTSIDE, LABEL_CAPSIZED, 0], np.int16),
                 flag_meanings=ATTRACTOR_MEANINGS)),
-            "period": (grid, stack("period"), _attrs(
+            "period": (grid, stack("period"), var_attrs(
                 "1", "stroboscopic period of the safe trajectory",
                 comment="0: no period <= 32 in the window; -1: capsized or outside the orbit")),
-            "stability_fraction": ("a", np.array([p["sf"] for p in parts]), _attrs(
+            "stability_fraction": ("a", np.array([p["sf"] for p in parts]), var_attrs(
                 "1", "stability fraction S_f = safe / inside grazing orbit")),
-            "stability_fraction_stderr": ("a", np.array([p["se"] for p in parts]), _attrs(
+            "stability_fraction_stderr": ("a", np.array([p["se"] for p in parts]), var_attrs(
                 "1", "sampling standard error of S_f, sqrt(S_f (1 - S_f) / N_inside)")),
-            "n_safe": ("a", np.array([p["n_safe"] for p in parts], np.int64), _attrs(
+            "n_safe": ("a", np.array([p["n_safe"] for p in parts], np.int64), var_attrs(
                 "1", "number of safe initial conditions")),
-            "unresolved_fraction": ("a", np.array([p["unresolved_fraction"] for p in parts]), _attrs(
+            "unresolved_fraction": ("a", np.array([p["unresolved_fraction"] for p in parts]), var_attrs(
                 "1", "fraction of inside points safe but not periodic in the window")),
-            "n_attractors": ("a", np.array([p["n_attractors"] for p in parts], np.int64), _attrs(
+            "n_attractors": ("a", np.array([p["n_attractors"] for p in parts], np.int64), var_attrs(
                 "1", "number of distinct periodic attractors found")),
-            "attractor_period": (("a", "attractor_id"), stack("att_period"), _attrs(
+            "attractor_period": (("a", "attractor_id"), stack("att_period"), var_attrs(
                 "1", "period of the attractor in forcing periods (0: unused slot)")),
-            "attractor_impacts_per_period": (("a", "attractor_id"), stack_att("ipp"), _attrs(
+            "attractor_impacts_per_period": (("a", "attractor_id"), stack_att("ipp"), var_attrs(
                 "1", "impacts per forcing period on the attractor")),
-            "attractor_q": (("a", "attractor_id"), stack_att("q"), _attrs(
+            "attractor_q": (("a", "attractor_id"), stack_att("q"), var_attrs(
                 "1", "representative stroboscopic roll angle (smallest q of the cycle)")),
-            "attractor_dq": (("a", "attractor_id"), stack_att("dq"), _attrs(
+            "attractor_dq": (("a", "attractor_id"), stack_att("dq"), var_attrs(
                 "1", "roll rate at the representative stroboscopic point")),
-            "attractor_fraction": (("a", "attractor_id"), stack_att("frac"), _attrs(
+            "attractor_fraction": (("a", "attractor_id"), stack_att("frac"), var_attrs(
                 "1", "basin fraction: share of the inside points attracted")),
         },
         coords={
-            "a": ("a", a_values, _attrs("1", "excitation amplitude a")),
-            "z0": ("z0", z0, _attrs("1", "initial Zhuravlev coordinate z0 = q0 - q_i")),
-            "dz0": ("dz0", dz0, _attrs("1", "initial roll rate z0' = q0'")),
+            "a": ("a", a_values, var_attrs("1", "excitation amplitude a")),
+            "z0": ("z0", z0, var_attrs("1", "initial Zhuravlev coordinate z0 = q0 - q_i")),
+            "dz0": ("dz0", dz0, var_attrs("1", "initial roll rate z0' = q0'")),
             "attractor_id": ("attractor_id", np.arange(1, max_attractors + 1, dtype=np.int16),
-                          _attrs("1", "attractor index (by decreasing basin size)")),
-            "inside": (("z0", "dz0"), inside.astype(np.int8), _attrs(
+                          var_attrs("1", "attractor index (by decreasing basin size)")),
+            "inside": (("z0", "dz0"), inside.astype(np.int8), var_attrs(
                 "1", "inside the grazing orbit H <= H_g", flag_values=np.array([0, 1], np.int8),
                 flag_meanings="outside inside")),
         },
@@ -187,74 +183,6 @@ def basin_sweep(params: RollParams, a_values, n: int, periods: int,
         },
     )
     return ds
-
-
-def erosion_thresholds(a, sf) -> tuple[float, float]:
-    """(onset, full) on the a-grid: the smallest a with S_f < 1 (erosion starts)
-    and the smallest a with S_f = 0 (fully eroded); NaN where the grid does not
-    reach it.  ``a`` must be increasing.  S_f need not stay 0 above ``full``
-    (see :func:`erosion_recovery`)."""
-    a = np.asarray(a, dtype=float)
-    sf = np.asarray(sf, dtype=float)
-    if a.ndim != 1 or a.shape != sf.shape or np.any(np.diff(a) <= 0):
-        raise ParameterError("a must be a strictly increasing 1-D grid matching S_f", "a")
-    below = np.flatnonzero(sf < 1.0)
-    onset = float(a[below[0]]) if below.size else float("nan")
-    zero = np.flatnonzero(sf == 0.0)
-    full = float(a[zero[0]]) if zero.size else float("nan")
-    return onset, full
-
-
-def erosion_recovery(a, sf) -> float:
-    """The smallest a above the first full erosion where S_f > 0 again (NaN if S_f
-    stays 0 to the end of the grid, or never reaches 0)."""
-    a = np.asarray(a, dtype=float)
-    sf = np.asarray(sf, dtype=float)
-    zero = np.flatnonzero(sf == 0.0)
-    if not zero.size:
-        return float("nan")
-    back = np.flatnonzero((sf > 0.0) & (np.arange(sf.size) > zero[0]))
-    return float(a[back[0]]) if back.size else float("nan")
-
-
-def stability_map(params: RollParams, nu_values, a_values, n: int, periods: int,
-                  numerics: Numerics = Numerics(), threads: int = 1) -> xr.Dataset:
-    """S_f over a (nu, a) grid (the integrity chart), with erosion thresholds per nu."""
-    periods = check_periods("periods", periods, 1)
-    nu_values = np.asarray(nu_values, dtype=float).ravel()
-    a_values = np.asarray(a_values, dtype=float).ravel()
-    if nu_values.size == 0 or a_values.size == 0:
-        raise ParameterError("nu and a grids must not be empty", "nu")
-    z0, dz0, inside = basin_grid(params, n)
-    iz, iv = np.nonzero(inside)
-    q0, dq0 = z0[iz] + params.qi, dz0[iv]
-    n_inside = int(inside.sum())
-    sf = np.zeros((nu_values.size, a_values.size))
-    se = np.zeros_like(sf)
-    for i, nu in enumerate(nu_values):
-        for j, a in enumerate(a_values):
-            res = run_batch(params.replace(nu=float(nu), a=float(a)), q0, dq0, periods,
-                            numerics, threads)
-            sf[i, j], se[i, j] = stability_fraction(int(np.sum(res.status == 0)), n_inside)
-    onset = np.array([erosion_thresholds(a_values, row)[0] for row in sf])
-    full = np.array([erosion_thresholds(a_values, row)[1] for row in sf])
-    return xr.Dataset(
-        {
-            "stability_fraction": (("nu", "a"), sf, _attrs("1", "stability fraction S_f")),
-            "stability_fraction_stderr": (("nu", "a"), se, _attrs("1", "sampling standard error of S_f")),
-            "erosion_onset": ("nu", onset, _attrs("1", "smallest a of the grid with S_f < 1")),
-            "full_erosion": ("nu", full, _attrs("1", "smallest a of the grid with S_f = 0")),
-            "erosion_recovery": ("nu", np.array([erosion_recovery(a_values, row) for row in sf]),
-                                 _attrs("1", "smallest a above full erosion where S_f > 0 again")),
-        },
-        coords={"nu": ("nu", nu_values, _attrs("1", "excitation frequency ratio nu")),
-                "a": ("a", a_values, _attrs("1", "excitation amplitude a"))},
-        attrs={**{k: v for k, v in params.as_dict().items() if k not in ("a", "nu")},
-               "periods": periods, "steps_per_period": numerics.steps_per_period,
-               "max_events_per_step": numerics.max_events_per_step, "grid_n": int(n),
-               "n_inside": n_inside, "a_step": round(float(np.min(np.diff(a_values))), 12) if a_values.size > 1 else 0.0,
-               "title": f"integrity chart S_f(nu, a), model {params.model}"},
-    )
 
 
 def compute_basin(params: RollParams, n: int, periods: int, numerics: Numerics = Numerics(),
@@ -306,9 +234,9 @@ def convergence_study(params: RollParams, base_n: int, base_periods: int, numeri
 
     def var(dim, pairs, what):
         return {
-            f"sf_vs_{what}": (dim, np.array([p[0] for p in pairs]), _attrs(
+            f"sf_vs_{what}": (dim, np.array([p[0] for p in pairs]), var_attrs(
                 "1", f"stability fraction against {what}")),
-            f"sf_stderr_vs_{what}": (dim, np.array([p[1] for p in pairs]), _attrs(
+            f"sf_stderr_vs_{what}": (dim, np.array([p[1] for p in pairs]), var_attrs(
                 "1", f"sampling standard error of S_f against {what}")),
         }
 
@@ -316,10 +244,10 @@ def convergence_study(params: RollParams, base_n: int, base_periods: int, numeri
         {**var("periods", by_periods, "periods"), **var("grid_n", by_n, "grid_n"),
          **var("steps_per_period", by_steps, "steps_per_period")},
         coords={
-            "periods": ("periods", np.array(periods_values), _attrs("1", "forcing periods integrated")),
-            "grid_n": ("grid_n", np.array(n_values), _attrs("1", "grid points per axis")),
+            "periods": ("periods", np.array(periods_values), var_attrs("1", "forcing periods integrated")),
+            "grid_n": ("grid_n", np.array(n_values), var_attrs("1", "grid points per axis")),
             "steps_per_period": ("steps_per_period", np.array(steps_values),
-                                 _attrs("1", "RK4 steps per forcing period")),
+                                 var_attrs("1", "RK4 steps per forcing period")),
         },
         attrs={**params.as_dict(), "base_grid_n": base_n, "base_periods": base_periods,
                "base_steps_per_period": numerics.steps_per_period,

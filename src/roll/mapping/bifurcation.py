@@ -4,7 +4,7 @@ regime of every trajectory (thesis Figs. 3.10, 3.16, 3.22, 3.25, 4.12, 4.14, 4.1
 
 For every value of the control parameter (``a`` or ``nu``) the same seeded,
 space-filling sample of initial conditions inside the grazing orbit
-(:func:`grazing_sample`) is classified by :func:`roll.analysis.classify.classify_batch`
+(:func:`roll.mapping.sampling.grazing_sample`) is classified by :func:`roll.analysis.classify.classify_batch`
 (bulk integration by :func:`roll.integrate.batch.run_batch`, adaptive settling, a final run
 with the Lyapunov exponent and the 0-1 test); the last ``n_samples`` stroboscopic
 samples q(kT) of each trajectory are kept for the diagram.  Every value is
@@ -13,67 +13,21 @@ parameter is identical to the whole sweep, for any thread count.
 """
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import xarray as xr
 
-from roll.analysis.classify import REGIMES, TRANSIENT_KINDS, ClassifySettings, classify_batch
+from roll.analysis.classify import TRANSIENT_KINDS, ClassifySettings, classify_batch
+from roll.analysis.regimes import REGIMES
 from roll.integrate.kernel import STATUS_MEANINGS
-from roll.io import flag_attrs
-from roll.params import Numerics, ParameterError, RollParams, check_range, check_periods
-from roll.physics import grazing_energy, potential
+from roll.io import flag_attrs, var_attrs
+from roll.mapping.sampling import grazing_sample
+from roll.params import Numerics, ParameterError, RollParams, check_periods
 
-__all__ = ["SWEEP_PARAMETERS", "grazing_sample", "bifurcation_sweep", "regime_counts", "onset"]
+__all__ = ["SWEEP_PARAMETERS", "bifurcation_sweep", "regime_counts", "onset"]
 
 #: Control parameters a sweep may vary.
 SWEEP_PARAMETERS = ("a", "nu")
 _LONG_NAMES = {"a": "excitation amplitude a", "nu": "excitation frequency ratio nu = Omega / omega_n"}
-
-
-def _attrs(units, long_name, **kw):
-    return {"units": units, "long_name": long_name, **kw}
-
-
-def _halton(i: np.ndarray, base: int) -> np.ndarray:
-    """Radical inverse of the integers ``i`` in ``base`` (van der Corput)."""
-    f = np.ones(i.shape)
-    r = np.zeros(i.shape)
-    i = i.copy()
-    while np.any(i > 0):
-        f = f / base
-        r = r + f * (i % base)
-        i = i // base
-    return r
-
-
-def grazing_sample(params: RollParams, n: int, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
-    """``n`` initial conditions (z0, z0') inside the grazing orbit H <= H_g.
-
-    A Halton sequence (bases 2, 3) with a seeded random shift modulo 1
-    (Cranley-Patterson rotation) fills the box z0 in [0, -2 q_i],
-    z0' in [-sqrt(2 H_g), sqrt(2 H_g)]; points outside the orbit are skipped and
-    the first ``n`` inside are returned.  Space-filling (low discrepancy) and
-    reproducible: the same (qi, c3, c5, n, seed) always give the same points.
-    """
-    n = check_periods("n_ic", n, 1, 100000)
-    check_range("seed", seed, 0, 2**32 - 1, integer=True)
-    hg = grazing_energy(params.qi, params.c3, params.c5)
-    vmax = math.sqrt(2.0 * hg)
-    shift = np.random.default_rng(int(seed)).random(2)
-    zs, vs = [], []
-    start = 1
-    while len(zs) < n:
-        i = np.arange(start, start + 4 * n)
-        u = (_halton(i, 2) + shift[0]) % 1.0
-        w = (_halton(i, 3) + shift[1]) % 1.0
-        z = u * (-2.0 * params.qi)
-        v = (2.0 * w - 1.0) * vmax
-        inside = 0.5 * v * v + potential(z + params.qi, params.c3, params.c5) <= hg
-        zs.extend(z[inside])
-        vs.extend(v[inside])
-        start += 4 * n
-    return np.array(zs[:n]), np.array(vs[:n])
 
 
 def bifurcation_sweep(params: RollParams, parameter: str, values, n_ic: int = 32, seed: int = 0,
@@ -85,7 +39,7 @@ def bifurcation_sweep(params: RollParams, parameter: str, values, n_ic: int = 32
 
     Returns a dataset with dimensions (parameter, ic, sample): stroboscopic
     ``q``/``dq`` samples after settling, and per trajectory ``regime`` (flag
-    variable, :data:`roll.analysis.classify.REGIMES`), ``period``, ``impacts_per_cycle``,
+    variable, :data:`roll.analysis.regimes.REGIMES`), ``period``, ``impacts_per_cycle``,
     ``impacts_per_period``, ``lyapunov``, ``zero_one`` and the settling record;
     per value ``regime_count`` and ``rollover_fraction``.
     """
@@ -112,58 +66,58 @@ def bifurcation_sweep(params: RollParams, parameter: str, values, n_ic: int = 32
     n_reg = len(REGIMES)
     counts = np.stack([np.bincount(r.astype(np.int64), minlength=n_reg) for r in regime])
     data = {
-        "q": ((P, "ic", "sample"), stack("samples")[..., 0], _attrs(
+        "q": ((P, "ic", "sample"), stack("samples")[..., 0], var_attrs(
             "1", "stroboscopic roll angle q(kT) after settling (NaN: capsized)")),
-        "dq": ((P, "ic", "sample"), stack("samples")[..., 1], _attrs(
+        "dq": ((P, "ic", "sample"), stack("samples")[..., 1], var_attrs(
             "1", "stroboscopic roll rate q'(kT) after settling (NaN: capsized)")),
-        "regime": (per_traj, regime, _attrs("1", "response regime",
+        "regime": (per_traj, regime, var_attrs("1", "response regime",
                                             **flag_attrs(range(n_reg), REGIMES))),
-        "period": (per_traj, stack("period", np.int16), _attrs(
+        "period": (per_traj, stack("period", np.int16), var_attrs(
             "1", "period k in forcing periods of a periodic response (0: not periodic)")),
-        "impacts_per_cycle": (per_traj, stack("impacts_per_cycle", np.int32), _attrs(
+        "impacts_per_cycle": (per_traj, stack("impacts_per_cycle", np.int32), var_attrs(
             "1", "impacts per k forcing periods of a period-k response (-1: not periodic)")),
-        "impacts_per_period": (per_traj, stack("impacts_per_period"), _attrs(
+        "impacts_per_period": (per_traj, stack("impacts_per_period"), var_attrs(
             "1", "impacts per forcing period at the end of the final run")),
-        "lyapunov": (per_traj, stack("lyapunov"), _attrs(
+        "lyapunov": (per_traj, stack("lyapunov"), var_attrs(
             "1", "largest Lyapunov exponent per forcing period (Benettin, continuous state)")),
-        "lyapunov_spread": (per_traj, stack("lyapunov_spread"), _attrs(
+        "lyapunov_spread": (per_traj, stack("lyapunov_spread"), var_attrs(
             "1", "difference of the exponents of the two halves of the final run")),
-        "zero_one": (per_traj, stack("zero_one"), _attrs(
+        "zero_one": (per_traj, stack("zero_one"), var_attrs(
             "1", "0-1 test for chaos K (Gottwald-Melbourne; ~0 regular, ~1 chaotic)")),
-        "residual": (per_traj, stack("residual"), _attrs(
+        "residual": (per_traj, stack("residual"), var_attrs(
             "1", "recurrence residual d_k / attractor size at the end of the final run")),
-        "contraction": (per_traj, stack("contraction"), _attrs(
+        "contraction": (per_traj, stack("contraction"), var_attrs(
             "1", "measured log-rate of the recurrence residual per forcing period")),
-        "settle_periods": (per_traj, stack("settle_periods", np.int32), _attrs(
+        "settle_periods": (per_traj, stack("settle_periods", np.int32), var_attrs(
             "1", "forcing periods from the initial condition to the final run")),
-        "periods_total": (per_traj, stack("periods_total", np.int32), _attrs(
+        "periods_total": (per_traj, stack("periods_total", np.int32), var_attrs(
             "1", "forcing periods integrated in all")),
-        "converged": (per_traj, stack("converged", np.int8), _attrs(
+        "converged": (per_traj, stack("converged", np.int8), var_attrs(
             "1", "period found at the round-off tolerance (not only contracting)",
             **flag_attrs([0, 1], ["false", "true"]))),
-        "transient_kind": (per_traj, stack("transient_kind", np.int8), _attrs(
+        "transient_kind": (per_traj, stack("transient_kind", np.int8), var_attrs(
             "1", "what preceded the final regime", **flag_attrs(range(len(TRANSIENT_KINDS)),
                                                                  TRANSIENT_KINDS))),
-        "transient_lyapunov": (per_traj, stack("transient_lyapunov"), _attrs(
+        "transient_lyapunov": (per_traj, stack("transient_lyapunov"), var_attrs(
             "1", "exponent per forcing period of a non-converging transient (NaN: none)")),
-        "status": (per_traj, stack("status", np.int8), _attrs(
+        "status": (per_traj, stack("status", np.int8), var_attrs(
             "1", "integrator outcome of the last run",
             **flag_attrs(range(len(STATUS_MEANINGS)), STATUS_MEANINGS))),
-        "capsize_time": (per_traj, stack("capsize_time"), _attrs(
+        "capsize_time": (per_traj, stack("capsize_time"), var_attrs(
             "1", "nondimensional time of capsize (NaN: safe)")),
-        "regime_count": ((P, "regime_id"), counts.astype(np.int32), _attrs(
+        "regime_count": ((P, "regime_id"), counts.astype(np.int32), var_attrs(
             "1", "number of initial conditions in each regime")),
-        "rollover_fraction": (P, counts[:, 0] / float(n_ic), _attrs(
+        "rollover_fraction": (P, counts[:, 0] / float(n_ic), var_attrs(
             "1", "fraction of the initial conditions that capsize")),
     }
     coords = {
-        P: (P, values, _attrs("1", _LONG_NAMES[P])),
-        "ic": ("ic", np.arange(n_ic, dtype=np.int32), _attrs("1", "initial condition index")),
-        "z0": ("ic", z0, _attrs("1", "initial Zhuravlev coordinate z0 = q0 - q_i")),
-        "dz0": ("ic", dz0, _attrs("1", "initial roll rate z0' = q0'")),
-        "sample": ("sample", np.arange(n_samples, dtype=np.int32), _attrs(
+        P: (P, values, var_attrs("1", _LONG_NAMES[P])),
+        "ic": ("ic", np.arange(n_ic, dtype=np.int32), var_attrs("1", "initial condition index")),
+        "z0": ("ic", z0, var_attrs("1", "initial Zhuravlev coordinate z0 = q0 - q_i")),
+        "dz0": ("ic", dz0, var_attrs("1", "initial roll rate z0' = q0'")),
+        "sample": ("sample", np.arange(n_samples, dtype=np.int32), var_attrs(
             "1", "stroboscopic sample index (last n_samples periods of the final run)")),
-        "regime_id": ("regime_id", np.arange(n_reg, dtype=np.int8), _attrs(
+        "regime_id": ("regime_id", np.arange(n_reg, dtype=np.int8), var_attrs(
             "1", "regime code", **flag_attrs(range(n_reg), REGIMES))),
     }
     attrs = {k: v for k, v in params.as_dict().items() if k != parameter}

@@ -6,12 +6,12 @@ The thesis gives no initial conditions for its Chapter 3 response records
 documented rule that anyone can rerun:
 
 1. candidates: the seeded, space-filling sample of the grazing-orbit domain
-   H <= H_g of :func:`roll.mapping.bifurcation.grazing_sample` (the same sample
+   H <= H_g of :func:`roll.mapping.sampling.grazing_sample` (the same sample
    the bifurcation diagrams use), in sample order;
 2. every candidate is classified by :func:`roll.analysis.classify.classify_batch`
    (adaptive settling, period test, Lyapunov exponent, 0-1 test);
 3. the chosen candidate is the **first** one, in sample order, whose regime
-   matches the target (:func:`roll.replication.regime_table.regime_matches`: the regime name,
+   matches the target (:func:`roll.analysis.regimes.regime_matches`: the regime name,
    and the period k and impacts per k periods where the target states them);
 4. if none matches, the search says so (``found = 0``) and the first bounded
    candidate (not rollover, not unresolved) is shown instead - never a forced one;
@@ -33,18 +33,19 @@ import numpy as np
 import xarray as xr
 
 from roll.analysis.classify import ClassifySettings, classify_batch
-from roll.io import flag_attrs
-from roll.mapping.bifurcation import grazing_sample
-from roll.params import Numerics, ParameterError, RollParams, check_periods
 from roll.analysis.regimes import REGIMES, check_target, describe_regime, regime_matches, target_text
 from roll.integrate.trajectory import simulate, trajectory_dataset
+from roll.io import flag_attrs, var_attrs, write_csv
+from roll.mapping.sampling import grazing_sample
+from roll.params import Numerics, ParameterError, RollParams, check_periods
 
 __all__ = ["search_initial_condition", "search_arguments", "panel_dataset", "panel_arguments",
            "search_table", "write_search_table", "TABLE_COLUMNS"]
 
+
 def search_arguments(case: Mapping) -> dict:
     """Keyword arguments of :func:`search_initial_condition` for a searched case of
-    :func:`roll.pipeline.figures.figure_cases` (``params``, ``target``, ``n_ic``, ``seed``,
+    :func:`roll.pipeline.responses.figure_cases` (``params``, ``target``, ``n_ic``, ``seed``,
     ``numerics``, ``settings``); every value is range-checked, errors name the key."""
     params = RollParams(**{k: case[k] for k in RollParams.field_names()})
     target = check_target(case["search"])
@@ -60,10 +61,6 @@ def search_arguments(case: Mapping) -> dict:
     numerics = Numerics(case["steps_per_period"], case["max_events_per_step"])
     return {"params": params, "target": target, "n_ic": n_ic, "seed": seed,
             "numerics": numerics, "settings": settings}
-
-
-def _attrs(units, long_name, **kw):
-    return {"units": units, "long_name": long_name, **kw}
 
 
 def search_initial_condition(params: RollParams, target: Mapping, n_ic: int = 48, seed: int = 0,
@@ -94,25 +91,25 @@ def search_initial_condition(params: RollParams, target: Mapping, n_ic: int = 48
         chosen, rule = 0, "target not found and every candidate capsizes: first candidate"
     n_reg = len(REGIMES)
     data = {
-        "regime": ("candidate", r.regime.astype(np.int8), _attrs(
+        "regime": ("candidate", r.regime.astype(np.int8), var_attrs(
             "1", "response regime", **flag_attrs(range(n_reg), REGIMES))),
-        "period": ("candidate", r.period.astype(np.int16), _attrs(
+        "period": ("candidate", r.period.astype(np.int16), var_attrs(
             "1", "period k in forcing periods (0: not periodic)")),
-        "impacts_per_cycle": ("candidate", r.impacts_per_cycle.astype(np.int32), _attrs(
+        "impacts_per_cycle": ("candidate", r.impacts_per_cycle.astype(np.int32), var_attrs(
             "1", "impacts per k forcing periods (-1: not periodic)")),
-        "lyapunov": ("candidate", r.lyapunov, _attrs(
+        "lyapunov": ("candidate", r.lyapunov, var_attrs(
             "1", "largest Lyapunov exponent per forcing period")),
-        "zero_one": ("candidate", r.zero_one, _attrs("1", "0-1 test for chaos K")),
-        "settle_periods": ("candidate", r.settle_periods.astype(np.int32), _attrs(
+        "zero_one": ("candidate", r.zero_one, var_attrs("1", "0-1 test for chaos K")),
+        "settle_periods": ("candidate", r.settle_periods.astype(np.int32), var_attrs(
             "1", "forcing periods from the initial condition to the final run")),
-        "matches": ("candidate", match.astype(np.int8), _attrs(
+        "matches": ("candidate", match.astype(np.int8), var_attrs(
             "1", "regime matches the target", **flag_attrs([0, 1], ["no", "yes"]))),
     }
     coords = {
         "candidate": ("candidate", np.arange(n_ic, dtype=np.int32),
-                      _attrs("1", "candidate index (grazing-orbit sample order)")),
-        "z0": ("candidate", z0, _attrs("1", "initial Zhuravlev coordinate z0 = q0 - q_i")),
-        "dz0": ("candidate", dz0, _attrs("1", "initial roll rate z0' = q0'")),
+                      var_attrs("1", "candidate index (grazing-orbit sample order)")),
+        "z0": ("candidate", z0, var_attrs("1", "initial Zhuravlev coordinate z0 = q0 - q_i")),
+        "dz0": ("candidate", dz0, var_attrs("1", "initial roll rate z0' = q0'")),
     }
     attrs = dict(params.as_dict())
     attrs.update(
@@ -204,14 +201,5 @@ def search_table(datasets) -> list[dict]:
 
 
 def write_search_table(rows: list[dict], path):
-    """Write :func:`search_table` rows as CSV atomically."""
-    import csv
-    import io as _io
-
-    from roll.io import atomic_text
-
-    buf = _io.StringIO()
-    w = csv.DictWriter(buf, fieldnames=TABLE_COLUMNS, lineterminator="\n")
-    w.writeheader()
-    w.writerows(rows)
-    return atomic_text(path, buf.getvalue())
+    """Write :func:`search_table` rows as CSV (columns :data:`TABLE_COLUMNS`) atomically."""
+    return write_csv(path, rows, TABLE_COLUMNS)

@@ -1,15 +1,72 @@
 """The five models as piecewise-smooth systems, behind one dispatch layer.
 
-Each model module defines, as numba functions of a mode and the native state,
-``rhs`` (smooth field in a mode), ``surface`` (linear switching functions,
-``>= 0`` inside the mode), ``event`` (the jump map at a crossing), ``q_coeffs``
-(the roll angle as a linear function of the native state), ``to_physical``,
-``from_physical`` and ``stick_state``.  The functions below dispatch on the integer
-model id of :data:`roll.params.MODEL_ID`.
+A model is one module of this package holding its whole contract; the functions
+below dispatch on the integer model id of :data:`roll.params.MODEL_ID` (numba
+functions) or on the model name (plain Python).  ``model1`` and ``eqdamp`` reuse the
+field of ``elastic`` (they differ in the jump factor and the damping); the numba
+dispatch sends every id that is not ``model2`` or ``rk`` to ``elastic``.
+
+The contract a new model must meet
+----------------------------------
+A *mode* is a small int whose bits hold frozen signs (:mod:`roll.models.common`);
+the *native state* is two floats (x0, x1); ``p`` is the parameter tuple of
+:meth:`roll.params.RollParams.kernel_params` (indices ``P_*``); ``sv`` is
+sin(nu tau).  A model module defines:
+
+Numba functions (``@njit(cache=True)``), the integrator's view of the model:
+
+* ``N_SURFACES``: int, the number of switching surfaces; surface 0 is the barrier
+  (its crossing is an impact); the integrator adds capsize as surface N_SURFACES.
+* ``rhs(mode, x0, x1, sv, p) -> (dx0, dx1)``: the smooth field of the mode.
+* ``surface(mode, k, p) -> (c0, c1, c2)``: switching function k, g = c0 x0 + c1 x1
+  + c2, ``g >= 0`` inside the mode (linear in the native state: that is what lets
+  :mod:`roll.integrate.events` locate crossings to ``LOCATE_FTOL`` = 1e-13 and
+  find grazing ones from a cubic Hermite interpolant); (0, 0, 1) marks a surface
+  inactive for these parameters.
+* ``event(mode, k, x0, x1, r, p) -> (mode, x0, x1)``: the jump map at a crossing
+  of surface k, with the surface coordinate snapped onto the surface; ``r`` is
+  the velocity factor ``p[P_R]`` (:func:`restitution`).
+* ``q_coeffs(mode, p) -> (a0, a1, a2)``: q = a0 x0 + a1 x1 + a2 (capsize surface).
+* ``to_physical(mode, x0, x1, p) -> (q, q')``.
+* ``from_physical(q, q', f0, p) -> (mode, x0, x1)``, f0 = q'' (decides the mode
+  when q' = 0).
+* ``stick_state(p) -> (mode, x0, x1)``: at rest on the barrier, in the mode that
+  moves away from it.
+* ``screen(mode, x0, x1, y0, y1, k0, k1, e0, e1, p) -> bool`` (``inline="always"``,
+  branch-free): the lane kernel's cheap test over one step from (x0, x1) with
+  first stage (k0, k1) to (y0, y1) with end slope (e0, e1).  It must be true
+  whenever the scalar kernel's candidate test is true for some surface (capsize
+  included): g1 < 0, g0 <= 0 moving out, or d0 < 0 < d1 with an interior minimum
+  (widening that to "the surface speed changes sign" is allowed); using signs of
+  c . k for (c . k) H.  States of idle lanes are NaN: every test must then be
+  false.  A screen written without the zero-coefficient terms is exact for
+  finite states, as +-0 changes no comparison with 0.
+* ``screened_surface(mode, k, p) -> (c0, c1, c2)``: the coefficients the screen is
+  written for, for k = 0 .. N_SURFACES (capsize last; NaN for other k).  The lane
+  kernel compares them with ``surface`` in every mode and, on any mismatch, puts
+  every lane through the exact test (slower, still exact).
+
+* ``to_continuous(mode, x0, x1, parity, K, p) -> (s, v)`` and
+  ``from_continuous(s, v, K, p) -> (mode, x0, x1, parity)``: a state that stays
+  continuous through impacts, for the separation of Lyapunov exponents
+  (:mod:`roll.analysis.lyapunov`).
+
+Plain Python, the parameter layer's view:
+
+* ``restitution(params) -> float``: the velocity factor r of the barrier jump
+  (``p[P_R]``; :attr:`roll.params.RollParams.restitution`).
+* ``jump_constant(params) -> float``: a model constant of the jump law handed to
+  the kernel as ``p[P_K]`` (Ivanov's K for ``model2``; 0 otherwise).
+* ``NATIVE_NAMES``: ((name, long name) of x0, (name, long name) of x1), the
+  variable names of the native state in trajectory datasets.
+
+A new model also needs its name in :data:`roll.params.MODELS`, a branch in each
+numba dispatcher below, and, for the lane kernel's fast path, a constant-id
+branch in :func:`roll.integrate.lanes._chunk_step`.
 """
 from numba import njit
 
-from roll.models import elastic, model2, rk
+from roll.models import eqdamp, elastic, model1, model2, rk
 from roll.params import MODEL_ID
 
 ELASTIC = MODEL_ID["elastic"]
@@ -21,6 +78,7 @@ EQDAMP = MODEL_ID["eqdamp"]
 
 @njit(cache=True, inline="always")
 def rhs(model, mode, x0, x1, sv, p):
+    """Smooth field (dx0, dx1) of the model in ``mode`` (``sv`` = sin(nu tau))."""
     if model == MODEL2:
         return model2.rhs(mode, x0, x1, sv, p)
     if model == RK:
@@ -30,6 +88,7 @@ def rhs(model, mode, x0, x1, sv, p):
 
 @njit(cache=True)
 def n_surfaces(model):
+    """Number of switching surfaces of the model (capsize not counted)."""
     if model == MODEL2:
         return model2.N_SURFACES
     if model == RK:
@@ -39,6 +98,7 @@ def n_surfaces(model):
 
 @njit(cache=True)
 def surface(model, mode, k, p):
+    """(c0, c1, c2) of switching surface k in ``mode``."""
     if model == MODEL2:
         return model2.surface(mode, k, p)
     if model == RK:
@@ -48,6 +108,7 @@ def surface(model, mode, k, p):
 
 @njit(cache=True)
 def q_coeffs(model, mode, p):
+    """(a0, a1, a2) with q = a0 x0 + a1 x1 + a2 in ``mode``."""
     if model == MODEL2:
         return model2.q_coeffs(mode, p)
     if model == RK:
@@ -57,6 +118,7 @@ def q_coeffs(model, mode, p):
 
 @njit(cache=True)
 def to_physical(model, mode, x0, x1, p):
+    """Physical (q, q') of a native state."""
     if model == MODEL2:
         return model2.to_physical(mode, x0, x1, p)
     if model == RK:
@@ -66,6 +128,7 @@ def to_physical(model, mode, x0, x1, p):
 
 @njit(cache=True)
 def event(model, mode, k, x0, x1, r, p):
+    """The jump map at a crossing of surface k: new (mode, x0, x1)."""
     if model == MODEL2:
         return model2.event(mode, k, x0, x1, r, p)
     if model == RK:
@@ -75,6 +138,7 @@ def event(model, mode, k, x0, x1, r, p):
 
 @njit(cache=True)
 def from_physical(model, q, dq, f0, p):
+    """Native (mode, x0, x1) of a physical state (f0 = q'')."""
     if model == MODEL2:
         return model2.from_physical(q, dq, f0, p)
     if model == RK:
@@ -84,6 +148,7 @@ def from_physical(model, q, dq, f0, p):
 
 @njit(cache=True)
 def stick_state(model, p):
+    """Native state at rest on the barrier, moving away from it."""
     if model == MODEL2:
         return model2.stick_state(p)
     if model == RK:
@@ -91,6 +156,63 @@ def stick_state(model, p):
     return elastic.stick_state(p)
 
 
-def is_impact_surface(model: int, k: int) -> bool:
-    """Surface 0 is the barrier in every model; model2's surface 1 is v = 0."""
-    return k == 0
+@njit(cache=True, inline="always")
+def screen(model, mode, x0, x1, y0, y1, k0, k1, e0, e1, p):
+    """The model's lane-kernel screen over one step (see the contract above)."""
+    if model == MODEL2:
+        return model2.screen(mode, x0, x1, y0, y1, k0, k1, e0, e1, p)
+    if model == RK:
+        return rk.screen(mode, x0, x1, y0, y1, k0, k1, e0, e1, p)
+    return elastic.screen(mode, x0, x1, y0, y1, k0, k1, e0, e1, p)
+
+
+@njit(cache=True)
+def screened_surface(model, mode, k, p):
+    """The surface coefficients the model's screen is written for."""
+    if model == MODEL2:
+        return model2.screened_surface(mode, k, p)
+    if model == RK:
+        return rk.screened_surface(mode, k, p)
+    return elastic.screened_surface(mode, k, p)
+
+
+#: model name -> its module (plain-Python parts of the contract)
+MODULES = {"elastic": elastic, "model1": model1, "model2": model2, "rk": rk, "eqdamp": eqdamp}
+
+
+def restitution(params) -> float:
+    """Velocity factor of the barrier jump of ``params.model`` (``p[P_R]``)."""
+    return MODULES[params.model].restitution(params)
+
+
+def jump_constant(params) -> float:
+    """The jump-law constant of ``params.model`` handed to the kernel as ``p[P_K]``."""
+    return MODULES[params.model].jump_constant(params)
+
+
+def native_names(model: str) -> tuple:
+    """((name, long name) of x0, (name, long name) of x1) of the model's native state."""
+    return MODULES[model].NATIVE_NAMES
+
+
+@njit(cache=True)
+def to_continuous(model, mode, x0, x1, parity, K, p):
+    """State (s, v) of a native state that stays continuous through impacts, for
+    the separation of Lyapunov exponents (:mod:`roll.analysis.lyapunov`).
+    ``parity``: +1 or -1, the unfolding sign of models that carry one (``rk``);
+    ``K = (1 - r)/(1 + r)`` of the model's velocity factor r."""
+    if model == MODEL2:
+        return model2.to_continuous(mode, x0, x1, parity, K, p)
+    if model == RK:
+        return rk.to_continuous(mode, x0, x1, parity, K, p)
+    return elastic.to_continuous(mode, x0, x1, parity, K, p)
+
+
+@njit(cache=True)
+def from_continuous(model, s, v, K, p):
+    """Inverse of :func:`to_continuous`: native (mode, x0, x1) and unfolding parity."""
+    if model == MODEL2:
+        return model2.from_continuous(s, v, K, p)
+    if model == RK:
+        return rk.from_continuous(s, v, K, p)
+    return elastic.from_continuous(s, v, K, p)

@@ -12,14 +12,26 @@ field with a larger linear damping (see :mod:`roll.models.eqdamp`).
 """
 from numba import njit
 
-from roll.models.common import sign_of
+from roll.models.common import fold, folded_screen, folded_screened_surface, sign_of, unfold
 from roll.params import P_A, P_C3, P_C5, P_GAMMA, P_QI, P_ZETA
 
 N_SURFACES = 1
+NATIVE_NAMES = (("z", "Zhuravlev coordinate z"), ("dz", "Zhuravlev velocity z'"))
+
+
+def restitution(params) -> float:
+    """Velocity factor r of the jump map (1: elastic)."""
+    return 1.0
+
+
+def jump_constant(params) -> float:
+    """The model's jump constant P_K (none here: 0)."""
+    return 0.0
 
 
 @njit(cache=True)
 def rhs(mode, z, dz, sv, p):
+    """Eq. 3.5 with sgn(z) frozen to the mode's sign."""
     s = sign_of(mode, 0)
     q = s * z + p[P_QI]
     q2 = q * q
@@ -41,6 +53,7 @@ def q_coeffs(mode, p):
 
 @njit(cache=True)
 def to_physical(mode, z, dz, p):
+    """q = sigma z + q_i, q' = sigma z'."""
     s = sign_of(mode, 0)
     return s * z + p[P_QI], s * dz
 
@@ -61,3 +74,30 @@ def from_physical(q, dq, f0, p):
 def stick_state(p):
     """On the barrier at rest, in the mode that moves away from it."""
     return 0, 0.0, 0.0
+
+
+@njit(cache=True, inline="always")
+def screen(mode, z, dz, y0, y1, k0, k1, e0, e1, p):
+    """Lane-kernel screen: barrier z = 0 and capsize (:func:`roll.models.common.folded_screen`)."""
+    return folded_screen(mode, z, y0, k0, e0, p)
+
+
+@njit(cache=True)
+def screened_surface(mode, k, p):
+    """The surfaces :func:`screen` is written for."""
+    return folded_screened_surface(mode, k, N_SURFACES, p)
+
+
+@njit(cache=True)
+def to_continuous(mode, z, dz, parity, K, p):
+    """State (s, v) continuous through impacts (for Lyapunov exponents): the
+    Zhuravlev (z, z') itself for r = 1 (elastic, eqdamp), rescaled by
+    :func:`roll.models.common.unfold` for model1 (r < 1); ``parity`` is unused."""
+    return unfold(z, dz, sign_of(mode, 0), K)
+
+
+@njit(cache=True)
+def from_continuous(s, v, K, p):
+    """Native (mode, z, z') and unfolding parity (1) of a continuous (s, v)."""
+    ss, zd = fold(s, v, K)
+    return (0 if ss > 0.0 else 1), s, zd, 1.0

@@ -9,10 +9,15 @@ convention of eq. 3.3.  Eq. 4.31 prints (1 - e^2) nu / (2 pi); the parameter
 """
 from roll.models.elastic import (  # noqa: F401  (re-exported: same field, larger damping)
     N_SURFACES,
+    NATIVE_NAMES,
     event,
     from_physical,
+    jump_constant,
     q_coeffs,
+    restitution,
     rhs,
+    screen,
+    screened_surface,
     stick_state,
     surface,
     to_physical,

@@ -11,13 +11,27 @@ dz'/dz = -(1-e) |z'| delta(z) sgn(...) integrates to
 (``model1_jump='delta_limit'``).  ``model1_jump='restitution'`` applies z'_+ = e z'_-
 (eq. 4.1) instead.  The kernel receives the factor as ``r``.
 """
+import math
+
 from roll.models.elastic import (  # noqa: F401  (re-exported: same smooth field)
     N_SURFACES,
+    NATIVE_NAMES,
     event,
     from_physical,
+    jump_constant,
     q_coeffs,
     rhs,
+    screen,
+    screened_surface,
     stick_state,
     surface,
     to_physical,
 )
+
+
+def restitution(params) -> float:
+    """Velocity factor r of the jump z'_+ = r z'_-: exp(-(1 - e)) (the delta limit,
+    default) or e (``model1_jump='restitution'``)."""
+    if params.model1_jump == "delta_limit":
+        return math.exp(-(1.0 - params.e))
+    return params.e

@@ -16,14 +16,26 @@ only the mode.  Crossing s = 0 maps q' -> -e q'.
 """
 from numba import njit
 
-from roll.models.common import sign_of
+from roll.models.common import continuous_side, folded_screen, folded_screened_surface, sign_of
 from roll.params import P_A, P_C3, P_C5, P_GAMMA, P_K, P_QI, P_ZETA
 
 N_SURFACES = 2
+NATIVE_NAMES = (("s", "Ivanov coordinate s"), ("v", "Ivanov velocity v"))
+
+
+def restitution(params) -> float:
+    """Velocity factor of the impact q' -> -e q': e (applied through K, not r)."""
+    return params.e
+
+
+def jump_constant(params) -> float:
+    """Ivanov's K = (1 - e) / (1 + e) (eq. 4.8), the kernel's P_K."""
+    return (1.0 - params.e) / (1.0 + params.e)
 
 
 @njit(cache=True)
 def rhs(mode, s, v, sv, p):
+    """Eq. 4.9 with sgn(s), sgn(v) frozen to the mode's signs."""
     ss = sign_of(mode, 0)
     ssv = ss * sign_of(mode, 1)
     K = p[P_K]
@@ -47,11 +59,13 @@ def surface(mode, k, p):
 
 @njit(cache=True)
 def q_coeffs(mode, p):
+    """q = sgn(s) s + q_i."""
     return sign_of(mode, 0), 0.0, p[P_QI]
 
 
 @njit(cache=True)
 def to_physical(mode, s, v, p):
+    """q = |s| + q_i, q' = sgn(s) [1 - K sgn(s v)] v (eq. 4.7)."""
     ss = sign_of(mode, 0)
     R = 1.0 - p[P_K] * ss * sign_of(mode, 1)
     return ss * s + p[P_QI], ss * R * v
@@ -75,4 +89,42 @@ def from_physical(q, dq, f0, p):
 
 @njit(cache=True)
 def stick_state(p):
+    """On the barrier at rest: s = v = 0, moving away."""
     return 0, 0.0, 0.0
+
+
+@njit(cache=True, inline="always")
+def screen(mode, s, v, y0, y1, k0, k1, e0, e1, p):
+    """Lane-kernel screen: barrier and capsize of the folded s
+    (:func:`roll.models.common.folded_screen`) and, when K != 0, the turning
+    point g = sgn(v) v."""
+    f = folded_screen(mode, s, y0, k0, e0, p)
+    sv = sign_of(mode, 1)
+    f |= (p[P_K] != 0.0) & ((sv * y1 < 0.0) | (sv * v <= 0.0)
+                            | ((sv * k1 < 0.0) & (sv * e1 > 0.0)))
+    return f
+
+
+@njit(cache=True)
+def screened_surface(mode, k, p):
+    """The surfaces :func:`screen` is written for (k = N_SURFACES: capsize)."""
+    if k == 1:
+        if p[P_K] != 0.0:  # the turning point
+            return 0.0, sign_of(mode, 1), 0.0
+        return 0.0, 0.0, 1.0
+    return folded_screened_surface(mode, k, N_SURFACES, p)
+
+
+@njit(cache=True)
+def to_continuous(mode, s, v, parity, K, p):
+    """State continuous through impacts (for Lyapunov exponents): the native
+    Ivanov (s, v) itself (eqs. 4.7-4.9 make it continuous)."""
+    return s, v
+
+
+@njit(cache=True)
+def from_continuous(s, v, K, p):
+    """Native (mode, s, v) and unfolding parity (1) of a continuous (s, v)."""
+    ss = continuous_side(s, v)
+    mode = (0 if ss > 0.0 else 1) | (0 if v >= 0.0 else 2)
+    return mode, s, v, 1.0

@@ -1,5 +1,8 @@
 """From the basin-type figures declared in the workflow config to the sweeps they
-need and the arguments of their plots (pure logic; no Snakemake, no kernels).
+need, the run arguments of those sweeps and the arguments of their plots (thesis
+chapters 3 and 4; pure logic: no Snakemake, no kernels, no plotting, see
+:mod:`roll.pipeline`).  The table of erosion thresholds is written through
+:func:`roll.io.write_csv`.
 
 Figure kinds handled here:
 
@@ -23,21 +26,34 @@ Figure kinds handled here:
 from __future__ import annotations
 
 from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
-from roll.pipeline.figures import format_number
-from roll.params import Numerics, ParameterError, RollParams
+from roll.params import ParameterError, RollParams
+from roll.pipeline.common import format_number, numerics, roll_params
 
-BASIN_KINDS = ("grid", "basins", "stability_fraction", "stability_boundary", "convergence")
-_PHYSICS_KEYS = tuple(k for k in RollParams.field_names() if k not in ("model", "nu", "a", "e"))
+#: Figure kinds of this stage (each drawn by ``roll.plots.basins.FIGURES[kind]``).
+KINDS = ("grid", "basins", "stability_fraction", "stability_boundary", "convergence")
+
+#: Per-cell and attractor variables of a basin sweep that an S_f curve does not keep.
+SF_DROP = ["basin", "capsize_time", "n_impacts", "status", "attractor", "period",
+           "attractor_period", "attractor_impacts_per_period", "attractor_q", "attractor_dq",
+           "attractor_fraction", "inside"]
+
+#: Columns of results/tables/basin_thresholds.csv.
+THRESHOLD_COLUMNS = ["source", "model", "e", "nu", "erosion_onset", "full_erosion",
+                     "erosion_recovery", "a_step", "grid_n", "periods"]
 
 
 def sweep_name(model: str, nu: float, e: float) -> str:
+    """File stem of the basin or S_f sweep of (model, nu, e)."""
     return f"{model}_nu{format_number(nu)}_e{format_number(e)}"
 
 
 def map_name(model: str, e: float) -> str:
+    """File stem of the integrity chart of (model, e)."""
     return f"{model}_e{format_number(e)}"
 
 
@@ -125,18 +141,104 @@ def chunk(values, index: int, count: int) -> np.ndarray:
 
 def params(spec: Mapping, physics: Mapping, **override) -> RollParams:
     """RollParams of a sweep spec (model, e, nu, a) with the config's physics."""
-    kw = {k: physics[k] for k in _PHYSICS_KEYS}
-    kw.update({k: spec[k] for k in ("model", "e", "nu", "a")
-               if k in spec and not isinstance(spec[k], (list, tuple, np.ndarray))})
-    kw.update(override)
-    return RollParams(**kw)
+    kw = {k: spec[k] for k in ("model", "e", "nu", "a")
+          if k in spec and not isinstance(spec[k], (list, tuple, np.ndarray))}
+    return roll_params(physics, **{**kw, **override})
 
 
-def numerics(numerics_cfg: Mapping, **override) -> Numerics:
-    kw = {"steps_per_period": numerics_cfg["steps_per_period"],
-          "max_events_per_step": numerics_cfg["max_events_per_step"]}
-    kw.update(override)
-    return Numerics(**kw)
+@dataclass
+class Plan:
+    """The sweeps, S_f sweeps, integrity charts and convergence cases of a config."""
+
+    basin_sweeps: dict
+    sf_sweeps: dict
+    maps: dict
+    sf_a: np.ndarray
+    map_nu: np.ndarray
+    map_a: np.ndarray
+    convergence: dict
+
+
+def plan(config: Mapping) -> Plan:
+    """Every job of the basin stage that the config's basin-type figures need."""
+    figures, b = config["figures"], config["basins"]
+    sf, m = b["sf"], b["map"]
+    return Plan(basin_sweeps=basin_sweeps(figures), sf_sweeps=sf_sweeps(figures),
+                maps=maps(figures), sf_a=grid(sf["a_min"], sf["a_max"], sf["a_step"]),
+                map_nu=grid(m["nu_min"], m["nu_max"], m["nu_step"]),
+                map_a=grid(m["a_min"], m["a_max"], m["a_step"]),
+                convergence={f"case{i}": c for i, c in enumerate(b["convergence"]["cases"])})
+
+
+def targets(config: Mapping) -> list[str]:
+    """The basin-type figures of the config, the thresholds table (if any S_f sweep
+    or integrity chart is made) and the convergence figure (not a thesis figure)."""
+    p = plan(config)
+    out = [f"results/figures/{fig}.png" for fig, entry in config["figures"].items()
+           if entry["kind"] in KINDS]
+    if p.sf_sweeps or p.maps:
+        out.append("results/tables/basin_thresholds.csv")
+    if p.convergence:
+        out.append("results/figures/extra_basin_convergence.png")
+    return out
+
+
+def datasets(config: Mapping) -> list[str]:
+    """Every dataset of the stage (for stages that read them, e.g. the claims report)."""
+    p = plan(config)
+    return ([f"results/basins/{n}.nc" for n in p.basin_sweeps]
+            + [f"results/sf/{n}.nc" for n in p.sf_sweeps]
+            + [f"results/maps/{n}.nc" for n in p.maps])
+
+
+def run_arguments(spec: Mapping, config: Mapping, **kw) -> dict:
+    """The ``run`` params of a sweep job: RollParams and Numerics as plain dicts (the
+    params trigger compares them between runs) and the sweep settings ``kw``."""
+    return dict(params=params(spec, config["physics"]).as_dict(),
+                numerics=numerics(config["numerics"]).__dict__, **kw)
+
+
+def basin_run(config: Mapping, p: Plan, sweep: str) -> dict:
+    """Run arguments of the basin sweep ``sweep`` (the amplitudes its figures show)."""
+    b, spec = config["basins"], p.basin_sweeps[sweep]
+    return run_arguments(spec, config, a=list(spec["a"]), n=b["n"], periods=b["periods"],
+                         window=b["window"], max_attractors=b["max_attractors"])
+
+
+def sf_run(config: Mapping, p: Plan, sweep: str, a) -> dict:
+    """Run arguments of S_f sweep ``sweep`` at the amplitudes ``a``."""
+    sf = config["basins"]["sf"]
+    return run_arguments(p.sf_sweeps[sweep], config, a=a, n=sf["n"], periods=sf["periods"],
+                         window=2, max_attractors=1)
+
+
+def map_run(config: Mapping, p: Plan, name: str, nu) -> dict:
+    """Run arguments of integrity chart ``name`` at the frequencies ``nu``."""
+    m = config["basins"]["map"]
+    return run_arguments(p.maps[name], config, nu=nu, a=p.map_a.tolist(), n=m["n"],
+                         periods=m["periods"])
+
+
+def convergence_run(config: Mapping, p: Plan, case: str) -> dict:
+    """Run arguments of the convergence study of ``case``."""
+    c = config["basins"]["convergence"]
+    return run_arguments(p.convergence[case], config, n=c["base_n"], periods=c["base_periods"],
+                         n_values=c["n"], periods_values=c["periods"],
+                         steps_values=c["steps_per_period"])
+
+
+def figure_inputs(entry: Mapping) -> list[str]:
+    """The datasets a basin-type figure draws (none for ``grid``)."""
+    kind = entry["kind"]
+    if kind == "basins":
+        names = {sweep_name(p["model"], p["nu"], p["e"]) for p in basin_panels(entry)}
+        return [f"results/basins/{n}.nc" for n in sorted(names)]
+    if kind == "stability_fraction":
+        names = {sweep_name(c["model"], c["nu"], c["e"]) for cs in sf_panels(entry) for c in cs}
+        return [f"results/sf/{n}.nc" for n in sorted(names)]
+    if kind == "stability_boundary":
+        return [f"results/maps/{map_name(m['model'], m['e'])}.nc" for m in entry["models"]]
+    return []
 
 
 def basin_figure_panels(entry: Mapping, sweeps_by_name: Mapping) -> list[dict]:
@@ -184,7 +286,7 @@ def boundary_models(entry: Mapping, maps_by_name: Mapping) -> list[dict]:
 def thresholds_rows(sf_by_name: Mapping, maps_by_name: Mapping) -> list[dict]:
     """Rows of results/tables/basin_thresholds.csv: per model, e and nu the
     erosion-onset and full-erosion amplitudes and the a-grid resolution."""
-    from roll.mapping.basins import erosion_recovery, erosion_thresholds
+    from roll.mapping.charts import erosion_recovery, erosion_thresholds
 
     rows = []
     for name in sorted(sf_by_name):
@@ -207,65 +309,65 @@ def thresholds_rows(sf_by_name: Mapping, maps_by_name: Mapping) -> list[dict]:
     return rows
 
 
-def _by_name(paths) -> dict:
-    from pathlib import Path
-
-    from roll.io import read_netcdf
+def by_name(paths) -> dict:
+    """The datasets at ``paths`` by file stem (the sweep and chart names)."""
+    from roll.io import read_netcdf  # noqa: PLC0415 - xarray only when reading
 
     return {Path(p).stem: read_netcdf(p) for p in paths}
 
 
-def draw_figure(entry: Mapping, paths, physics: Mapping, out, caption: str):
-    """Draw one basin-type figure from its datasets (``paths``) to ``out``."""
-    from roll.plots import basins as PB
+def convergence_studies(data: Mapping) -> list[dict]:
+    """Arguments of :func:`roll.plots.basins.convergence_figure`: S_f against periods,
+    grid size and steps per period, one curve per convergence case."""
+    studies = []
+    for what, label in (("periods", "forcing periods $N$"), ("grid_n", "grid points per axis $n$"),
+                        ("steps_per_period", "RK4 steps per period")):
+        curves = [dict(label=f"{ds.attrs['model']}, nu = {format_number(ds.attrs['nu'])}, "
+                             f"a = {format_number(ds.attrs['a'])}",
+                       sf=ds[f"sf_vs_{what}"].values, se=ds[f"sf_stderr_vs_{what}"].values)
+                  for ds in data.values()]
+        x = next(iter(data.values()))[what].values.tolist()
+        studies.append(dict(title=f"S_f against {what.replace('_', ' ')}", xlabel=label,
+                            x=x, curves=curves))
+    return studies
 
+
+def figure_arguments(entry: Mapping, data: Mapping, physics: Mapping) -> dict:
+    """Keyword arguments (all but ``out`` and ``caption``) of
+    ``roll.plots.basins.FIGURES[entry["kind"]]`` from the figure's datasets ``data``
+    (:func:`by_name` of :func:`figure_inputs`)."""
     kind, thesis = entry["kind"], entry["thesis"]
-    data = _by_name(paths)
     if kind == "grid":
-        from roll.mapping.basins import basin_grid
+        from roll.mapping.sampling import basin_grid  # noqa: PLC0415
 
         P = params({"model": "elastic", "e": 1.0, "nu": 1.0, "a": 0.0}, physics)
         z0, dz0, inside = basin_grid(P, entry["n"])
-        return PB.grid_figure(z0, dz0, inside, P.qi, P.c3, P.c5, out, thesis, caption)
+        return dict(z0=z0, dz0=dz0, inside=inside, qi=P.qi, c3=P.c3, c5=P.c5,
+                    thesis_figure=thesis)
     if kind == "basins":
-        return PB.basin_panels(basin_figure_panels(entry, data), out, thesis, caption,
-                               ncols=entry.get("ncols", 2))
+        return dict(panels=basin_figure_panels(entry, data), thesis_figure=thesis,
+                    ncols=entry.get("ncols", 2))
     if kind == "stability_fraction":
-        return PB.sf_panels(sf_figure_panels(entry, data), out, thesis, caption,
-                            ncols=entry.get("ncols", 1))
+        return dict(panels=sf_figure_panels(entry, data), thesis_figure=thesis,
+                    ncols=entry.get("ncols", 1))
     if kind == "stability_boundary":
-        return PB.boundary_figure(boundary_models(entry, data), out, thesis, caption)
+        return dict(models=boundary_models(entry, data), thesis_figure=thesis)
     if kind == "convergence":
-        studies = []
-        for what, label in (("periods", "forcing periods $N$"), ("grid_n", "grid points per axis $n$"),
-                            ("steps_per_period", "RK4 steps per period")):
-            curves = [dict(label=f"{ds.attrs['model']}, nu = {format_number(ds.attrs['nu'])}, "
-                                 f"a = {format_number(ds.attrs['a'])}",
-                           sf=ds[f"sf_vs_{what}"].values, se=ds[f"sf_stderr_vs_{what}"].values)
-                      for ds in data.values()]
-            x = next(iter(data.values()))[what].values.tolist()
-            studies.append(dict(title=f"S_f against {what.replace('_', ' ')}", xlabel=label,
-                                x=x, curves=curves))
-        return PB.convergence_figure(studies, out, caption)
-    raise ParameterError(f"kind = {kind!r} is not a basin figure kind {BASIN_KINDS}", "kind")
+        return dict(studies=convergence_studies(data), thesis_figure=thesis)
+    raise ParameterError(f"kind = {kind!r} is not a basin figure kind {KINDS}", "kind")
+
+
+def _threshold_cell(v):
+    """A cell of the thresholds table: shortest text of a finite float, empty if not."""
+    if isinstance(v, float):
+        return format_number(v) if np.isfinite(v) else ""
+    return v
 
 
 def write_thresholds(sf_paths, map_paths, out) -> None:
     """results/tables/basin_thresholds.csv from the S_f sweeps and integrity charts
     (written atomically; empty cells where the a-grid does not reach a threshold)."""
-    import csv
-    import io
+    from roll.io import write_csv  # noqa: PLC0415
 
-    from roll.io import atomic_text
-
-    rows = thresholds_rows(_by_name(sf_paths), _by_name(map_paths))
-    fields = ["source", "model", "e", "nu", "erosion_onset", "full_erosion", "erosion_recovery",
-              "a_step",
-              "grid_n", "periods"]
-    buf = io.StringIO()
-    w = csv.DictWriter(buf, fieldnames=fields, lineterminator="\n")
-    w.writeheader()
-    for r in rows:
-        w.writerow({k: (format_number(v) if isinstance(v, float) and np.isfinite(v)
-                        else ("" if isinstance(v, float) else v)) for k, v in r.items()})
-    atomic_text(out, buf.getvalue())
+    write_csv(out, thresholds_rows(by_name(sf_paths), by_name(map_paths)), THRESHOLD_COLUMNS,
+              _threshold_cell)

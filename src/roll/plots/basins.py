@@ -4,7 +4,8 @@ stability fraction curves (Figs. 3.23, 4.24, 4.27, 4.30), stability boundaries
 with the integrity chart (Fig. 4.31) and the convergence study.
 
 Basin panels follow the thesis: black = bounded (safe) motion, white = rollover;
-the grazing orbit is drawn as the boundary of the domain.
+the grazing orbit is drawn as the boundary of the domain.  :data:`FIGURES` maps
+each figure kind of the config to its function.
 """
 from __future__ import annotations
 
@@ -15,7 +16,6 @@ from matplotlib.colors import ListedColormap
 
 from roll.physics import grazing_orbit
 from roll.plots import style
-from roll.plots.response import _panel_figure
 
 Z_LABEL = r"$z_0 = q_0 - q_i$ (1)"
 DZ_LABEL = r"$z_0'$ (1)"
@@ -53,7 +53,7 @@ def grid_figure(z0, dz0, inside, qi, c3, c5, out, thesis_figure, caption):
         ax.set_aspect("auto")
 
     n = int(inside.sum())
-    return _panel_figure(1, draw, titles=[f"{len(z0)} x {len(dz0)} grid, {n} points inside"],
+    return style.panel_figure(1, draw, titles=[f"{len(z0)} x {len(dz0)} grid, {n} points inside"],
                          xlabel=Z_LABEL, ylabel=DZ_LABEL, out=out,
                          thesis_figure=thesis_figure, caption=caption, ncols=1)
 
@@ -74,7 +74,7 @@ def basin_panels(panels: Sequence[dict], out, thesis_figure, caption, ncols=2):
         _orbit(ax, p["qi"], p["c3"], p["c5"])
 
     texts = [f"$S_f$ = {p['sf']:.3f}" for p in panels]
-    return _panel_figure(len(panels), draw, titles=[p["title"] for p in panels],
+    return style.panel_figure(len(panels), draw, titles=[p["title"] for p in panels],
                          xlabel=Z_LABEL, ylabel=DZ_LABEL, out=out, thesis_figure=thesis_figure,
                          caption=caption, ncols=ncols, texts=texts)
 
@@ -94,7 +94,7 @@ def sf_panels(panels: Sequence[dict], out, thesis_figure, caption, ncols=1):
             handles.setdefault(c["label"], h)
         ax.set_ylim(-0.03, 1.03)
 
-    return _panel_figure(len(panels), draw, titles=[p["title"] for p in panels], xlabel=A_LABEL,
+    return style.panel_figure(len(panels), draw, titles=[p["title"] for p in panels], xlabel=A_LABEL,
                          ylabel=SF_LABEL, out=out, thesis_figure=thesis_figure, caption=caption,
                          ncols=ncols, legend=_LegendFrom(handles))
 
@@ -129,11 +129,11 @@ def boundary_figure(models: Sequence[dict], out, thesis_figure, caption):
         ax.figure.colorbar(im, ax=ax, label=SF_LABEL)
 
     titles = ["stability boundaries"] + [f"$S_f(\\nu, a)$, {m['label']}" for m in models]
-    return _panel_figure(n, draw, titles=titles, xlabel=NU_LABEL, ylabel=A_LABEL, out=out,
+    return style.panel_figure(n, draw, titles=titles, xlabel=NU_LABEL, ylabel=A_LABEL, out=out,
                          thesis_figure=thesis_figure, caption=caption, ncols=2)
 
 
-def convergence_figure(studies: Sequence[dict], out, caption):
+def convergence_figure(studies: Sequence[dict], out, thesis_figure, caption):
     """S_f against a numerical resolution, one panel per study ``{"title",
     "xlabel", "x", "curves": [{"label", "sf", "se"}]}``."""
     studies = list(studies)
@@ -151,4 +151,15 @@ def convergence_figure(studies: Sequence[dict], out, caption):
         ax.set_ylabel(SF_LABEL)
         style.panel_label(ax, i)
     axes[0].legend(fontsize=7)
-    return style.save(fig, out, "convergence", caption)
+    return style.save(fig, out, thesis_figure, caption)
+
+
+#: Figure kind of the config -> the function that draws it (the registry the
+#: workflow looks kinds up in; keyword arguments from roll.pipeline.basins).
+FIGURES = {
+    "grid": grid_figure,
+    "basins": basin_panels,
+    "stability_fraction": sf_panels,
+    "stability_boundary": boundary_figure,
+    "convergence": convergence_figure,
+}

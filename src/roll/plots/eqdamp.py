@@ -11,7 +11,8 @@
   (100 %) as in the thesis.
 
 Inputs are datasets of :func:`roll.eqdamp.study.compare_run` and
-:func:`roll.eqdamp.study.error_surface`; these functions only draw.
+:func:`roll.eqdamp.study.error_surface`; these functions only draw.  :data:`FIGURES`
+maps each figure kind of the config to its function.
 """
 from __future__ import annotations
 
@@ -27,7 +28,7 @@ from matplotlib.patches import Patch
 from roll.plots import style
 
 __all__ = ["overlay_figure", "history_figure", "surface_figure", "contour_figure",
-           "impact_statement", "SERIES_STYLE", "series_label"]
+           "impact_statement", "SERIES_STYLE", "series_label", "FIGURES"]
 
 #: Legend text of each series of a comparison dataset.
 LABELS = {
@@ -52,6 +53,7 @@ WINDOW_TEXT = {"whole": "whole record", "steady": "steady state"}
 
 
 def series_label(name: str) -> str:
+    """Legend text of series ``name`` of a comparison dataset."""
     return LABELS.get(name, name)
 
 
@@ -323,3 +325,13 @@ def contour_figure(surfaces: Mapping[str, xr.Dataset], qi: float, out, thesis_fi
                  f"{int(first.attrs['periods'])} periods", fontsize=8)
     return style.save(fig, out, thesis_figure, caption)
 
+
+#: The function drawing each figure kind of ``eqdamp.figures`` (the registry that
+#: :func:`roll.pipeline.eqdamp.figure_call` prepares the arguments for).
+FIGURES = {
+    "overlay": overlay_figure,
+    "history": history_figure,
+    "energy": history_figure,
+    "surface": surface_figure,
+    "contour": contour_figure,
+}

@@ -1,5 +1,5 @@
 """Figures of thesis chapter 5 (Figs. 5.13-5.29) from the predictions of
-:mod:`roll.experiment.study`.
+:mod:`roll.experiment.study`; records are read with :mod:`roll.experiment.records`.
 
 Every function takes datasets written by the workflow (or made by the study
 functions directly), draws one thesis figure with its panels in the shared style
@@ -14,10 +14,11 @@ from collections.abc import Sequence
 import numpy as np
 import xarray as xr
 
-from roll.experiment.model import restitution_law
-from roll.plots import style
 from roll.analysis.spectra import amplitude_spectrum
-from roll.experiment import study as X
+from roll.experiment.model import restitution_law
+from roll.experiment.records import longest_stick, morlet_periods, scalogram
+from roll.experiment.theory import THESIS_PREDICTIONS
+from roll.plots import style
 
 __all__ = [
     "case_title",
@@ -36,6 +37,7 @@ FFT_OMEGA_MAX = 20.0
 
 
 def case_title(ds: xr.Dataset, i: int) -> str:
+    """Panel title of case ``i`` of a prediction dataset: its barrier angle or "no barrier"."""
     b = float(ds["barrier"].values[i])
     return "no barrier" if not math.isfinite(b) else rf"barrier $\phi_i = {b:g}^\circ$"
 
@@ -166,12 +168,12 @@ def morlet_figure(ds: xr.Dataset, out, thesis: str, caption: str, dt: float = 0.
     for i in cases:
         ok = _window(ds, i, show_s)
         t = ds["time"].values[ok]
-        maps.append(X.scalogram(t, ds["phi"].values[i][ok], dt, scales) if t.size > 16 else None)
+        maps.append(scalogram(t, ds["phi"].values[i][ok], dt, scales) if t.size > 16 else None)
 
     def draw(ax, k):
         if k == n - 1:
             sc = np.arange(int(scales[0]), int(scales[1]) + 1)
-            per = X.morlet_periods(sc, dt)
+            per = morlet_periods(sc, dt)
             ax.plot(sc, per, color=style.CYCLE[0])
             ax.set_xlim(sc[0], sc[-1])
             ax.axhline(2 * math.pi / ds.attrs["wave_frequency"], color=style.REFERENCE_COLOUR,
@@ -196,10 +198,10 @@ def sticking_figure(ds: xr.Dataset, case: int, out, thesis: str, caption: str,
     """3-D phase plot (t, phi, phi') around the longest sticking episode of ``case``
     in the steady window (Fig. 5.25); the stuck samples are marked.  Without one
     the longest episode of the whole record (e.g. during the wave build-up) is shown."""
-    t0, t1, ang, on_b = X.longest_stick(ds, case)
+    t0, t1, ang, on_b = longest_stick(ds, case)
     where_t = "steady window"
     if not math.isfinite(t0):
-        t0, t1, ang, on_b = X.longest_stick(ds, case, steady=False)
+        t0, t1, ang, on_b = longest_stick(ds, case, steady=False)
         where_t = "whole record"
     t = ds["time"].values
     if not math.isfinite(t0):
@@ -239,7 +241,7 @@ def sticking_figure(ds: xr.Dataset, case: int, out, thesis: str, caption: str,
 
 
 def reduction_figure(predictions: Sequence[xr.Dataset], sensitivity: xr.Dataset | None, out,
-                     thesis: str, caption: str, thesis_points=X.THESIS_PREDICTIONS):
+                     thesis: str, caption: str, thesis_points=THESIS_PREDICTIONS):
     """% reduction of the maximum positive roll against the impact angle (Fig. 5.26):
     (a) at the calibrated wave amplitude for every motor speed and restitution law
     given (black 2.4, grey 2.8 rad/s as in the thesis; capsized runs marked at the

@@ -14,12 +14,13 @@ A *simulation dataset* is an :class:`xarray.Dataset` with
 Each ``*_panels`` function draws one panel per dataset - time history, FFT
 amplitude spectrum, phase portrait or Poincare map - in a page-width grid
 labelled (a), (b), ..., and :func:`overlay_panels` overlays several models on
-the same axes for comparison figures.  All of them share one panel loop
-(:func:`_panel_figure`) and the style of :mod:`roll.plots.style`.
+the same axes for comparison figures; :data:`FIGURES` maps each figure kind of
+the config to its function.  All of them share one panel loop
+(:func:`roll.plots.style.panel_figure`) and the style of :mod:`roll.plots.style`.
 """
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 
 import matplotlib as mpl
 import numpy as np
@@ -30,6 +31,7 @@ from roll.plots import style
 from roll.analysis.spectra import amplitude_spectrum
 
 __all__ = [
+    "FIGURES",
     "time_history_panels",
     "fft_panels",
     "phase_panels",
@@ -126,14 +128,6 @@ def _barrier_line(ax, ds: xr.Dataset, orientation: str) -> None:
     line(qb, color=style.REFERENCE_COLOUR, linestyle="--", linewidth=0.8, zorder=1)
 
 
-def _corner_text(ax, text: str, corner: str) -> None:
-    x, ha = (0.975, "right")
-    y, va = (0.975, "top") if corner == "upper" else (0.03, "bottom")
-    ax.text(x, y, text, transform=ax.transAxes, ha=ha, va=va, fontsize=7, zorder=10,
-            bbox={"boxstyle": "round,pad=0.25", "facecolor": "white",
-                  "edgecolor": "0.6", "linewidth": 0.5, "alpha": 0.9})
-
-
 def _flat_texts(texts: _TextSpec, n_rows: int, n_cols: int) -> list[str | None]:
     """Per-panel texts given flat (one per panel) or nested (rows x cols)."""
     n = n_rows * n_cols
@@ -147,45 +141,13 @@ def _flat_texts(texts: _TextSpec, n_rows: int, n_cols: int) -> list[str | None]:
     return texts
 
 
-def _panel_figure(n: int, draw: Callable[[object, int], None], *, titles: Sequence[str],
-                  xlabel: str, ylabel: str | Sequence[str], out, thesis_figure: str,
-                  caption: str, ncols: int = 2, texts: Sequence[str | None] | None = None,
-                  flags: Sequence[str | None] | None = None, legend=None):
-    """The common panel loop of every figure in this module.
-
-    ``draw(ax, i)`` fills panel ``i``; this function then adds its title, axis
-    labels, "(a)" tag, an optional ``flags[i]`` note (upper right, e.g.
-    "capsized") and ``texts[i]`` box (lower right), an optional figure legend
-    ``legend=(handles, labels)`` below the panels, and saves the figure.
-    """
-    fig, axes = style.panel_grid(n, ncols=ncols)
-    ylabels = [ylabel] * n if isinstance(ylabel, str) else list(ylabel)
-    for i, ax in enumerate(axes):
-        draw(ax, i)
-        if "\n" in titles[i]:  # a two-line title carries its own "(a)" tag
-            ax.set_title(f"({chr(ord('a') + i)}) {titles[i]}")
-        else:
-            ax.set_title(titles[i])
-            style.panel_label(ax, i)
-        ax.set_xlabel(xlabel)
-        ax.set_ylabel(ylabels[i])
-        if flags and flags[i]:
-            _corner_text(ax, flags[i], "upper")
-        if texts and texts[i]:
-            _corner_text(ax, texts[i], "lower")
-    if legend is not None:
-        handles, labels = legend
-        fig.legend(handles, labels, loc="outside lower center", ncols=min(len(labels), 4))
-    return style.save(fig, out, thesis_figure, caption)
-
-
 def _dataset_figure(datasets, labels, draw_one, *, xlabel, ylabel, out, thesis_figure,
                     caption, ncols):
     """One panel per dataset via ``draw_one(ax, ds)``; capsized runs are flagged."""
     datasets = list(datasets)
     if not datasets:
         raise ValueError("need at least one dataset")
-    return _panel_figure(
+    return style.panel_figure(
         len(datasets), lambda ax, i: draw_one(ax, datasets[i]),
         titles=_labels(datasets, labels), xlabel=xlabel, ylabel=ylabel, out=out,
         thesis_figure=thesis_figure, caption=caption, ncols=ncols,
@@ -415,10 +377,22 @@ def overlay_panels(groups, group_labels, series_labels, out, thesis_figure: str,
     if texts_in_title:
         titles = [t if x is None else f"{t}\n{x}" for t, x in zip(titles, flat)]
         flat = None
-    return _panel_figure(
+    return style.panel_figure(
         len(groups) * ncols, draw,
         titles=titles,
         xlabel=xlabel, ylabel=[_var_label(first, variables[i % ncols])
                                for i in range(len(groups) * ncols)],
         out=out, thesis_figure=thesis_figure, caption=caption, ncols=ncols,
         texts=flat, legend=(handles, [str(s) for s in series_labels]))
+
+
+#: Figure kind of the config -> the function that draws it (the registry the
+#: workflow looks kinds up in; keyword arguments from roll.pipeline.responses).
+FIGURES = {
+    "time_history": time_history_panels,
+    "fft": fft_panels,
+    "phase": phase_panels,
+    "poincare": poincare_panels,
+    "combined": combined_panels,
+    "overlay": overlay_panels,
+}

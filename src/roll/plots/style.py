@@ -4,9 +4,10 @@
   (8 pt ticks and legends), thin lines, 200 dpi PNG, and the colour-blind-safe
   Okabe-Ito palette as the axes colour cycle.
 * :func:`panel_grid` makes a page-width figure with a grid of panels and
-  :func:`panel_label` writes the "(a)", "(b)", ... tags used in the thesis.
-* :func:`save` writes the PNG atomically with the thesis figure number and
-  caption in its metadata, then closes the figure.
+  :func:`panel_label` writes the "(a)", "(b)", ... tags used in the thesis;
+  :func:`panel_figure` is the panel loop every multi-panel figure shares.
+* :func:`save` writes the PNG atomically (:func:`roll.io.atomic_write`) with the
+  thesis figure number and caption in its metadata, then closes the figure.
 
 Figures are created with :class:`matplotlib.figure.Figure` directly rather than
 through :mod:`matplotlib.pyplot`, so they never touch a GUI backend (safe on
@@ -17,12 +18,14 @@ from __future__ import annotations
 
 import math
 import os
-import tempfile
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 import matplotlib as mpl
 from cycler import cycler
 from matplotlib.figure import Figure
+
+from roll.io import atomic_write
 
 __all__ = [
     "OKABE_ITO",
@@ -34,6 +37,8 @@ __all__ = [
     "series_style",
     "panel_grid",
     "panel_label",
+    "corner_text",
+    "panel_figure",
     "save",
 ]
 
@@ -155,6 +160,47 @@ def panel_label(ax, letter: str | int) -> None:
                 fontweight="bold", annotation_clip=False)
 
 
+def corner_text(ax, text: str, corner: str) -> None:
+    """A small boxed note in the upper or lower right corner of ``ax``."""
+    x, ha = (0.975, "right")
+    y, va = (0.975, "top") if corner == "upper" else (0.03, "bottom")
+    ax.text(x, y, text, transform=ax.transAxes, ha=ha, va=va, fontsize=7, zorder=10,
+            bbox={"boxstyle": "round,pad=0.25", "facecolor": "white",
+                  "edgecolor": "0.6", "linewidth": 0.5, "alpha": 0.9})
+
+
+def panel_figure(n: int, draw: Callable[[object, int], None], *, titles: Sequence[str],
+                 xlabel: str, ylabel: str | Sequence[str], out, thesis_figure: str,
+                 caption: str, ncols: int = 2, texts: Sequence[str | None] | None = None,
+                 flags: Sequence[str | None] | None = None, legend=None):
+    """The common panel loop of every multi-panel figure of :mod:`roll.plots`.
+
+    ``draw(ax, i)`` fills panel ``i``; this function then adds its title, axis
+    labels, "(a)" tag, an optional ``flags[i]`` note (upper right, e.g.
+    "capsized") and ``texts[i]`` box (lower right), an optional figure legend
+    ``legend=(handles, labels)`` below the panels, and saves the figure.
+    """
+    fig, axes = panel_grid(n, ncols=ncols)
+    ylabels = [ylabel] * n if isinstance(ylabel, str) else list(ylabel)
+    for i, ax in enumerate(axes):
+        draw(ax, i)
+        if "\n" in titles[i]:  # a two-line title carries its own "(a)" tag
+            ax.set_title(f"({chr(ord('a') + i)}) {titles[i]}")
+        else:
+            ax.set_title(titles[i])
+            panel_label(ax, i)
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel(ylabels[i])
+        if flags and flags[i]:
+            corner_text(ax, flags[i], "upper")
+        if texts and texts[i]:
+            corner_text(ax, texts[i], "lower")
+    if legend is not None:
+        handles, labels = legend
+        fig.legend(handles, labels, loc="outside lower center", ncols=min(len(labels), 4))
+    return save(fig, out, thesis_figure, caption)
+
+
 def _close(fig: Figure) -> None:
     manager = getattr(fig.canvas, "manager", None)
     if manager is not None:  # created through pyplot: drop it from the registry
@@ -180,31 +226,14 @@ def save(fig: Figure, path: str | os.PathLike, thesis_figure: str, caption: str)
 
     The PNG gets ``{"Title": "Fig. <thesis_figure>", "Description": caption,
     "Software": "roll"}`` as text chunks (PDF/SVG get the equivalent keys).
-    The image goes to a hidden ``.tmp`` file in the same directory that is
-    renamed over ``path`` only when complete; on error it is removed and the
-    exception re-raised.  The figure is closed in all cases.
+    The image is written with :func:`roll.io.atomic_write` (complete or not at
+    all).  The figure is closed in all cases.
     """
     path = Path(path)
     fmt = path.suffix.lstrip(".").lower() or "png"
     try:
         metadata = _metadata(fmt, str(thesis_figure), str(caption))
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp_name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-        try:
-            with os.fdopen(fd, "wb") as fh:
-                fig.savefig(fh, format=fmt, dpi=DPI, metadata=metadata)
-                fh.flush()
-                os.fsync(fh.fileno())
-            umask = os.umask(0)
-            os.umask(umask)
-            os.chmod(tmp_name, 0o666 & ~umask)
-            os.replace(tmp_name, path)
-        except BaseException:
-            try:
-                os.remove(tmp_name)
-            except FileNotFoundError:
-                pass
-            raise
+        atomic_write(path, lambda tmp: fig.savefig(tmp, format=fmt, dpi=DPI, metadata=metadata))
     finally:
         _close(fig)
     return path

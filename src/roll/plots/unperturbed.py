@@ -6,7 +6,9 @@
 * :func:`fig3_03` - Fig. 3.3: phase portraits ``(z, z')`` of constant-energy
   orbits, the grazing orbit dashed.
 
-The arrays are computed elsewhere (``roll.models``); these functions only draw.
+The arrays are computed elsewhere (:mod:`roll.physics`,
+:mod:`roll.pipeline.unperturbed`); these functions only draw.  :data:`FIGURES` maps
+each figure kind of the config to its function.
 """
 from __future__ import annotations
 
@@ -14,7 +16,7 @@ import numpy as np
 
 from roll.plots import style
 
-__all__ = ["fig3_02", "fig3_03", "Z_LABEL", "DZ_LABEL"]
+__all__ = ["FIGURES", "fig3_02", "fig3_03", "Z_LABEL", "DZ_LABEL"]
 
 Z_LABEL = r"$z$ (1)"
 DZ_LABEL = r"$z'$ (1)"
@@ -115,3 +117,7 @@ def fig3_03(orbits: list[dict], out, caption: str):
     ax.set_ylabel(DZ_LABEL)
     fig.legend(loc="outside lower center", ncols=1)
     return style.save(fig, out, "3.3", caption)
+
+
+#: Figure kind of the config -> the function that draws it.
+FIGURES = {"potential": fig3_02, "orbits": fig3_03}

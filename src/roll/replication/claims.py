@@ -15,7 +15,6 @@ difference is reported.
 from __future__ import annotations
 
 import csv
-import io
 import math
 from collections.abc import Mapping
 from pathlib import Path
@@ -27,6 +26,8 @@ STATUSES = ("reproduced", "differs", "not computable")
 
 
 def load_registry(path) -> list[dict]:
+    """The claims of the registry YAML at ``path``, checked: unique ids, the
+    required keys present, a known compute function."""
     with open(path, encoding="utf-8") as fh:
         doc = yaml.safe_load(fh)
     claims = doc["claims"]
@@ -79,9 +80,9 @@ def _vanishing_angle(args, files, done):
 
 def _threshold(which):
     def f(args, files, done):
-        from roll.mapping.basins import erosion_thresholds
+        from roll.mapping.charts import erosion_thresholds
 
-        from roll.mapping.basins import erosion_recovery
+        from roll.mapping.charts import erosion_recovery
 
         ds = _ds(args, files)
         a, sf = ds.a.values, ds.stability_fraction.values
@@ -194,16 +195,11 @@ def _fmt(v) -> str:
 
 def write_reports(rows, csv_path, md_path) -> None:
     """claims.csv (every field) and a readable claims.md (written atomically)."""
-    from roll.io import atomic_text
+    from roll.io import atomic_text, write_csv
 
     fields = ["id", "section", "figure", "thesis_value", "reproduced", "status", "tolerance",
               "tolerance_reason", "how", "words", "evidence", "errata"]
-    buf = io.StringIO()
-    w = csv.writer(buf, lineterminator="\n")
-    w.writerow(fields)
-    for r in rows:
-        w.writerow([_fmt(r.get(k)) for k in fields])
-    atomic_text(csv_path, buf.getvalue())
+    write_csv(csv_path, [{k: r.get(k) for k in fields} for r in rows], fields, _fmt)
     counts = {s: sum(r["status"] == s for r in rows) for s in STATUSES}
     md = ["# Replication claims", "",
           f"{len(rows)} claims: " + ", ".join(f"{n} {s}" for s, n in counts.items()) + ".", "",

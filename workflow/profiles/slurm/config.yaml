@@ -3,11 +3,11 @@
 # states with sacct, so the cluster needs accounting - slurmdbd).
 # Sweeps are split into chunks by config (basins.sf.chunks, basins.map.chunks):
 # raise them to fan a sweep out over more jobs; chunking never changes results.
-# With 1 chunk a sweep is one job (sf_sweep / map_sweep) and nothing is gathered.
+# With 1 chunk a sweep is one job (basin_sweep_sf / map_sweep) and nothing is gathered.
 # Partition: the cluster's default one (marked * by sinfo), or the one named by
 # $ROLL_SLURM_PARTITION (a YTE expression; the environment variable is read when
 # the profile is loaded, so the per-rule resources below stay untouched).
-# Opt-in integration test on a one-node localhost cluster: tests/test_slurm.py
+# Opt-in integration test on a one-node localhost cluster: tests/workflow/test_slurm.py
 # (pytest -m slurm; see its docstring).
 __use_yte__: true
 __definitions__:
@@ -29,16 +29,16 @@ default-resources:
 # cpus_per_task would override that for every rule and under-allocate.
 set-resources:
   basin_sweep: {runtime: 60, mem_mb: 1000}
-  sf_sweep: {runtime: 60, mem_mb: 1000}
-  sf_chunk: {runtime: 60, mem_mb: 1000}
+  basin_sweep_sf: {runtime: 60, mem_mb: 1000}
+  basin_sweep_sf_chunk: {runtime: 60, mem_mb: 1000}
   map_sweep: {runtime: 120, mem_mb: 1000}
-  map_chunk: {runtime: 120, mem_mb: 1000}
+  map_sweep_chunk: {runtime: 120, mem_mb: 1000}
   convergence: {runtime: 60, mem_mb: 1000}
   simulate: {runtime: 10, mem_mb: 500}
 set-threads:
   basin_sweep: 2
-  sf_sweep: 2
-  sf_chunk: 2
+  basin_sweep_sf: 2
+  basin_sweep_sf_chunk: 2
   map_sweep: 2
-  map_chunk: 2
+  map_sweep_chunk: 2
   convergence: 2
