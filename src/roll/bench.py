@@ -25,6 +25,7 @@ import numpy as np
 from roll.integrate.batch import DEFAULT_LANE_WIDTH, run_batch
 from roll.mapping.sampling import basin_grid
 from roll.params import MODELS, Numerics, RollParams
+from roll.models import restitution
 
 
 def _steps(res, params, N, periods):
@@ -38,7 +39,7 @@ def scipy_dop853(params: RollParams, q0, dq0, periods: int) -> tuple[float, np.n
     from scipy.integrate import solve_ivp
 
     P = params
-    r = -P.restitution
+    r = -restitution(P)
     zeta = P.zeta_effective
 
     def f(t, y):

@@ -122,14 +122,6 @@ class RollParams:
         return (1.0 - self.e**2) * self.nu / div
 
     @property
-    def restitution(self) -> float:
-        """Velocity factor applied at each barrier crossing by the model's jump map
-        (``restitution`` of the model's module in :mod:`roll.models`)."""
-        from roll import models  # noqa: PLC0415 - keeps numba out of the parameter layer
-
-        return models.restitution(self)
-
-    @property
     def zeta_effective(self) -> float:
         """Linear damping handed to the kernel: zeta-bar, plus zeta_eq for ``eqdamp``."""
         return self.zeta + (self.zeta_eq if self.model == "eqdamp" else 0.0)
@@ -138,28 +130,6 @@ class RollParams:
     def period(self) -> float:
         """Forcing period T = 2 pi / nu."""
         return 2.0 * math.pi / self.nu
-
-    def kernel_params(self) -> tuple:
-        """The parameters as the float tuple the kernels take (P_* indices).
-
-        A tuple, not an array: numba treats it as values that cannot alias the
-        kernels' output arrays, which is what lets LLVM vectorise the lane loops.
-        """
-        from roll import models  # noqa: PLC0415 - keeps numba out of the parameter layer
-
-        p = np.zeros(N_P)
-        p[P_ZETA] = self.zeta_effective
-        p[P_GAMMA] = self.gamma
-        p[P_C3] = self.c3
-        p[P_C5] = self.c5
-        p[P_QI] = self.qi
-        p[P_A] = self.a
-        p[P_NU] = self.nu
-        p[P_R] = self.restitution
-        p[P_K] = models.jump_constant(self)
-        p[P_QCAP] = self.q_capsize
-        p[P_VSTICK] = self.v_stick
-        return tuple(float(x) for x in p)
 
     @property
     def model_id(self) -> int:

@@ -5,7 +5,7 @@ import pytest
 
 from roll.analysis.lyapunov import continuous_state
 from roll.integrate.trajectory import simulate
-from roll.models import from_continuous, to_continuous
+from roll.models import from_continuous, kernel_params, restitution, to_continuous
 from roll.params import RollParams
 
 
@@ -30,7 +30,7 @@ def test_continuous_state_has_no_jump_at_impacts(model):
     sv, zz = np.array(sv), np.array(zz)
     jump_sv = np.max(np.abs(np.diff(sv, axis=0)))
     jump_zz = np.max(np.abs(np.diff(zz, axis=0)))
-    r = p.restitution
+    r = restitution(p)
     v_imp = np.abs(tr.impact_pre).min()
     assert jump_sv < 0.05
     assert jump_zz > 0.5 * (1 - r) * v_imp
@@ -42,9 +42,9 @@ def test_from_continuous_inverts_to_continuous(model):
     """from_continuous(to_continuous(x)) is the same physical state, and the
     unfolding parity it returns maps it back to the same (s, v)."""
     p = RollParams(model=model, nu=0.88, a=0.1, e=0.8)
-    r = p.restitution
+    r = restitution(p)
     K = (1.0 - r) / (1.0 + r)
-    kp = p.kernel_params()
+    kp = kernel_params(p)
     rng = np.random.default_rng(0)
     for s, v in rng.uniform(-0.3, 0.3, (20, 2)):
         mode, x0, x1, parity = from_continuous(p.model_id, s, v, K, kp)

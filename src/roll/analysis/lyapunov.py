@@ -23,7 +23,7 @@ log(1e-12).  The separation is measured in the continuous state of each model
 * ``elastic``, ``eqdamp``: the Zhuravlev state (z, z') (continuous, r = 1);
 * ``model1`` and ``rk``: the unfolded Zhuravlev state (z, z') with the Ivanov-like
   rescaling v = z' / (1 - K sgn(z z')), K = (1 - r)/(1 + r), r the model's
-  velocity factor (:attr:`roll.params.RollParams.restitution`).  Plain mirroring
+  velocity factor (:func:`roll.models.restitution`).  Plain mirroring
   leaves a (1 - r) z' jump at each impact; with this v, z'_+ = r z'_- maps to a
   continuous v, and v is also continuous at turning points (v = 0 there).  For
   ``rk`` the unfolding sign is the parity of the number of impacts.
@@ -42,7 +42,7 @@ from numba import njit, prange
 from roll.integrate.batch import set_threads
 from roll.integrate.kernel import STATUS_OK, initial_state, integrate_kernel
 from roll.integrate.rk4 import sine_table
-from roll.models import RK, from_continuous, to_continuous, to_physical
+from roll.models import RK, from_continuous, kernel_params, restitution, to_continuous, to_physical
 from roll.params import P_NU, Numerics, ParameterError, RollParams, check_periods, check_range
 
 __all__ = ["R_STATUS", "R_TEND", "R_DONE", "R_LOG", "R_LOG1", "R_LOG2", "R_NLOST", "R_NIMP",
@@ -176,7 +176,7 @@ def _final_batch(model, p, K, q0s, dq0s, periods, renorm, d0, N, table, max_even
 
 
 def _model_K(params: RollParams) -> float:
-    r = params.restitution
+    r = restitution(params)
     return (1.0 - r) / (1.0 + r)
 
 
@@ -184,7 +184,7 @@ def continuous_state(params: RollParams, mode: int, x0: float, x1: float,
                      parity: float = 1.0) -> tuple[float, float]:
     """The continuous (s, v) the Lyapunov method uses for a native state."""
     return to_continuous(params.model_id, int(mode), float(x0), float(x1), float(parity),
-                    _model_K(params), params.kernel_params())
+                    _model_K(params), kernel_params(params))
 
 
 def final_run(params: RollParams, q0, dq0, periods: int, numerics: Numerics, renorm: int,
@@ -205,7 +205,7 @@ def final_run(params: RollParams, q0, dq0, periods: int, numerics: Numerics, ren
     if n:
         set_threads(threads)
         N = numerics.steps_per_period
-        _final_batch(params.model_id, params.kernel_params(), _model_K(params),
+        _final_batch(params.model_id, kernel_params(params), _model_K(params),
                      np.ascontiguousarray(q0, float), np.ascontiguousarray(dq0, float),
                      periods, renorm, d0, N, sine_table(N),
                      numerics.max_events_per_step, strobe, imp_count, res)

@@ -23,6 +23,7 @@ from roll.integrate.kernel import initial_state, integrate_kernel
 from roll.integrate.lanes import lanes_kernel
 from roll.integrate.rk4 import sine_table
 from roll.params import P_NU, Numerics, ParameterError, RollParams, check_periods
+from roll.models import kernel_params
 
 
 @njit(parallel=True, cache=True)
@@ -114,7 +115,7 @@ def run_batch(params: RollParams, q0, dq0, periods: int, numerics: Numerics = Nu
     imp_window = np.zeros(n, np.int64)
     final[:] = np.nan
     strobe[:] = np.nan
-    p = params.kernel_params()
+    p = kernel_params(params)
     table = sine_table(N)
     if kernel == "scalar":
         _batch_kernel(params.model_id, p, q0, dq0, periods * N, N, table,

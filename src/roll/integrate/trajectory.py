@@ -19,7 +19,7 @@ from roll.integrate.kernel import (
 )
 from roll.integrate.rk4 import sine_table
 from roll.io import var_attrs
-from roll.models import native_names, to_physical
+from roll.models import kernel_params, native_names, restitution, to_physical
 from roll.params import Numerics, ParameterError, RollParams, check_periods
 
 
@@ -92,7 +92,7 @@ def simulate(
     run continues it exactly (used for Lyapunov exponents and adaptive settling).
     """
     periods = check_periods("periods", periods, 1)
-    p = params.kernel_params()
+    p = kernel_params(params)
     if native0 is not None:
         mode, x0, x1 = int(native0[0]), float(native0[1]), float(native0[2])
         q0, dq0 = to_physical(params.model_id, mode, x0, x1, p)
@@ -173,7 +173,7 @@ def trajectory_dataset(traj: Trajectory, transient: int = 0) -> xr.Dataset:
         q0=traj.q0, dq0=traj.dq0, z0=traj.q0 - P.qi, periods=traj.periods,
         transient=transient, steps_per_period=N,
         max_events_per_step=num.max_events_per_step, time_step=traj.h,
-        zeta_effective=P.zeta_effective, restitution_applied=P.restitution,
+        zeta_effective=P.zeta_effective, restitution_applied=restitution(P),
         title=f"roll trajectory, model {P.model}",
     )
     return xr.Dataset(data_vars, coords=coords, attrs=attrs)

@@ -24,6 +24,7 @@ from roll.mapping.attractors import LABEL_CAPSIZED, LABEL_OUTSIDE, label_attract
 from roll.mapping.sampling import basin_grid
 from roll.params import Numerics, ParameterError, RollParams, check_periods
 from roll.physics import grazing_energy
+from roll.models import restitution
 
 __all__ = ["BASIN_OUTSIDE", "BASIN_SAFE", "BASIN_CAPSIZED", "BASIN_MEANINGS", "LABEL_OTHER",
            "stability_fraction", "basin_sweep", "compute_basin", "convergence_study"]
@@ -195,7 +196,7 @@ def compute_basin(params: RollParams, n: int, periods: int, numerics: Numerics =
         n_safe=int(ds.n_safe),
         stability_fraction=float(ds.stability_fraction),
         stability_fraction_stderr=float(ds.stability_fraction_stderr),
-        restitution_applied=params.restitution,
+        restitution_applied=restitution(params),
         zeta_effective=params.zeta_effective,
         title=f"safe basin, model {params.model}, nu = {params.nu}, a = {params.a}",
     )

@@ -22,6 +22,7 @@ from roll.integrate.kernel import STATUS_MEANINGS
 from roll.io import flag_attrs, var_attrs
 from roll.mapping.sampling import grazing_sample
 from roll.params import Numerics, ParameterError, RollParams, check_periods
+from roll.models import restitution
 
 __all__ = ["SWEEP_PARAMETERS", "bifurcation_sweep", "regime_counts", "onset"]
 
@@ -125,7 +126,7 @@ def bifurcation_sweep(params: RollParams, parameter: str, values, n_ic: int = 32
         sweep_parameter=P, n_ic=int(n_ic), seed=int(seed), n_samples=int(n_samples),
         steps_per_period=numerics.steps_per_period,
         max_events_per_step=numerics.max_events_per_step,
-        classifier=settings.as_dict(), restitution_applied=params.restitution,
+        classifier=settings.as_dict(), restitution_applied=restitution(params),
         title=f"bifurcation sweep over {P}, model {params.model}",
     )
     return xr.Dataset(data, coords=coords, attrs=attrs)

@@ -10,7 +10,7 @@ The contract a new model must meet
 ----------------------------------
 A *mode* is a small int whose bits hold frozen signs (:mod:`roll.models.common`);
 the *native state* is two floats (x0, x1); ``p`` is the parameter tuple of
-:meth:`roll.params.RollParams.kernel_params` (indices ``P_*``); ``sv`` is
+:func:`kernel_params` (indices ``P_*``); ``sv`` is
 sin(nu tau).  A model module defines:
 
 Numba functions (``@njit(cache=True)``), the integrator's view of the model:
@@ -54,7 +54,7 @@ Numba functions (``@njit(cache=True)``), the integrator's view of the model:
 Plain Python, the parameter layer's view:
 
 * ``restitution(params) -> float``: the velocity factor r of the barrier jump
-  (``p[P_R]``; :attr:`roll.params.RollParams.restitution`).
+  (``p[P_R]``, filled in by :func:`kernel_params`).
 * ``jump_constant(params) -> float``: a model constant of the jump law handed to
   the kernel as ``p[P_K]`` (Ivanov's K for ``model2``; 0 otherwise).
 * ``NATIVE_NAMES``: ((name, long name) of x0, (name, long name) of x1), the
@@ -188,6 +188,34 @@ def restitution(params) -> float:
 def jump_constant(params) -> float:
     """The jump-law constant of ``params.model`` handed to the kernel as ``p[P_K]``."""
     return MODULES[params.model].jump_constant(params)
+
+
+def kernel_params(params) -> tuple:
+    """The parameters of ``params`` (a :class:`roll.params.RollParams`) as the float
+    tuple the kernels take (``P_*`` indices of :mod:`roll.params`), with the model's
+    jump law filled in: ``p[P_R]`` = :func:`restitution`, ``p[P_K]`` = :func:`jump_constant`.
+
+    A tuple, not an array: numba treats it as values that cannot alias the
+    kernels' output arrays, which is what lets LLVM vectorise the lane loops.
+    Here, not in :mod:`roll.params`, so that the parameter layer imports no model
+    (the workflow's code inputs of a rule follow every import)."""
+    import numpy as np  # noqa: PLC0415
+
+    from roll import params as P  # noqa: PLC0415
+
+    p = np.zeros(P.N_P)
+    p[P.P_ZETA] = params.zeta_effective
+    p[P.P_GAMMA] = params.gamma
+    p[P.P_C3] = params.c3
+    p[P.P_C5] = params.c5
+    p[P.P_QI] = params.qi
+    p[P.P_A] = params.a
+    p[P.P_NU] = params.nu
+    p[P.P_R] = restitution(params)
+    p[P.P_K] = jump_constant(params)
+    p[P.P_QCAP] = params.q_capsize
+    p[P.P_VSTICK] = params.v_stick
+    return tuple(float(x) for x in p)
 
 
 def native_names(model: str) -> tuple:
