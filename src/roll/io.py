@@ -12,6 +12,11 @@ name with :func:`os.replace`): NetCDF datasets (:func:`write_netcdf`), CSV table
 * adds global provenance attributes (:func:`provenance_attrs`): the roll
   version, git commit, library versions, command line, and a SHA-256 hash of
   the canonical JSON of the inputs that produced the file,
+* makes the file CF-1.10 conforming (compliance-checker's ``cf:1.10`` suite, run by
+  ``tests/test_cf.py``): ``Conventions``, ``title`` / ``institution`` / ``source`` /
+  ``history`` / ``references`` (the thesis, :data:`REFERENCES`), no ``_FillValue``
+  on coordinate variables, and it refuses a coordinate variable holding NaN or a
+  flag variable whose ``flag_meanings`` are not one word per ``flag_values`` entry,
 * converts types netCDF cannot store (bool variables -> ``int8``; bool, None,
   dict and list attributes -> int / ``"none"`` / JSON strings),
 * writes atomically, so that a reader (or Snakemake) never sees a truncated
@@ -31,6 +36,7 @@ import importlib.metadata
 import json
 import os
 import platform as _platform
+import re
 import subprocess
 import sys
 import tempfile
@@ -45,6 +51,7 @@ import xarray as xr
 __all__ = [
     "PROVENANCE_KEYS",
     "CONVENTIONS",
+    "REFERENCES",
     "canonical_json",
     "input_hash",
     "provenance_attrs",
@@ -61,6 +68,17 @@ __all__ = [
 ]
 
 CONVENTIONS = "CF-1.10"
+
+#: The ``references`` global attribute of every dataset (CF 1.10 section 2.6.2).
+REFERENCES = ("Grace, I. M. F. (2012). Analytical and experimental investigations of ships "
+              "impact interaction with one-sided barrier. PhD thesis, Wayne State University, "
+              "Detroit, Michigan.")
+
+#: ``institution`` when the dataset does not name one (CF: where the data were made).
+INSTITUTION = "unspecified (computed with the roll package)"
+
+#: A flag meaning (CF 1.10 section 3.5): letters, digits, ``_ - . + @`` only.
+_FLAG_WORD = re.compile(r"^[0-9A-Za-z_.+@-]+$")
 
 #: Global attributes whose values may change between two runs with identical
 #: inputs (time stamp, command line, software versions, machine, checkout).
@@ -227,19 +245,23 @@ def set_var_attrs(da: xr.DataArray, units: str, long_name: str, **extra: Any) ->
     return da
 
 
-def flag_attrs(values, meanings) -> dict:
+def flag_attrs(values, meanings, dtype=np.int8) -> dict:
     """CF attributes for a categorical (flag) variable.
 
     ``meanings`` is a sequence of words (or one space-separated string); words
-    must not contain spaces (use underscores).  Returns ``{"flag_values":
-    int8 array, "flag_meanings": "w1 w2 ..."}``.
+    are letters, digits and ``_ - . + @`` (use underscores, no prose: CF 1.10
+    section 3.5).  ``dtype`` is the variable's integer type.  Returns
+    ``{"flag_values": array of dtype, "flag_meanings": "w1 w2 ..."}``.
     """
     words = meanings.split() if isinstance(meanings, str) else [str(m) for m in meanings]
-    vals = np.asarray(values, dtype=np.int8)
+    vals = np.asarray(values, dtype=dtype)
     if len(words) != vals.size:
         raise ValueError(f"{vals.size} flag values but {len(words)} meanings")
     if any(" " in w or not w for w in words):
         raise ValueError("flag meanings must be non-empty words without spaces")
+    bad = [w for w in words if not _FLAG_WORD.match(w)]
+    if bad:
+        raise ValueError(f"flag meanings {bad} are not words: allowed letters, digits, _ - . + @")
     return {"flag_values": vals, "flag_meanings": " ".join(words)}
 
 
@@ -266,12 +288,24 @@ def _clean_attrs(attrs: Mapping) -> dict:
 # Writing and reading
 # --------------------------------------------------------------------------- #
 def _check_metadata(ds: xr.Dataset) -> None:
+    """Refuse, naming the variable, what would not be CF: no units / long_name, a
+    coordinate variable with NaN, flags whose meanings do not match their values."""
     for name in [*ds.coords, *ds.data_vars]:
         attrs = ds[name].attrs
+        kind = "coordinate" if name in ds.coords else "data variable"
         for key in ("units", "long_name"):
             if key not in attrs or attrs[key] is None or attrs[key] == "":
-                kind = "coordinate" if name in ds.coords else "data variable"
                 raise ValueError(f"{kind} {name!r} has no {key!r} attribute")
+        var = ds.variables[name]
+        if var.dims == (name,) and var.dtype.kind == "f" and np.isnan(var.values).any():
+            raise ValueError(f"coordinate {name!r} holds NaN: a CF coordinate variable "
+                             "must have no missing values")
+        if "flag_meanings" in attrs or "flag_values" in attrs:
+            try:
+                flag_attrs(attrs.get("flag_values", []), str(attrs.get("flag_meanings", "")),
+                           dtype=np.int64)
+            except ValueError as err:
+                raise ValueError(f"{kind} {name!r}: {err}") from None
 
 
 def _prepare(ds: xr.Dataset, inputs: dict | None) -> tuple[xr.Dataset, dict]:
@@ -291,15 +325,28 @@ def _prepare(ds: xr.Dataset, inputs: dict | None) -> tuple[xr.Dataset, dict]:
     encoding: dict[str, dict] = {}
     for name, var in out.variables.items():
         var.attrs = _clean_attrs(var.attrs)
+        if "flag_values" in var.attrs and var.dtype.kind in "iu":  # CF: the variable's type
+            var.attrs["flag_values"] = np.asarray(var.attrs["flag_values"]).astype(var.dtype)
         enc = {k: v for k, v in var.encoding.items() if k in _KEPT_ENCODING}
         if var.dtype == np.int8 and ds.variables[name].dtype == bool:
             enc.pop("dtype", None)
         if name in out.data_vars and var.dtype.kind in "fiu" and var.ndim > 0:
             enc.update(zlib=True, complevel=4, shuffle=True)
+        if var.dims == (name,):  # a CF coordinate variable: no _FillValue (CF 2.5.1)
+            enc["_FillValue"] = None
         var.encoding = {}
         encoding[name] = enc
-    out.attrs = _clean_attrs({**ds.attrs, **provenance_attrs(inputs)})
+    out.attrs = _clean_attrs({**_global_defaults(ds), **ds.attrs, **provenance_attrs(inputs)})
     return out, encoding
+
+
+def _global_defaults(ds: xr.Dataset) -> dict:
+    """CF 1.10 section 2.6.2 attributes a builder may override: ``title`` (from the
+    variables if the builder gave none), ``institution`` and ``references``."""
+    names = list(ds.data_vars)
+    listed = ", ".join(names[:4]) + (", ..." if len(names) > 4 else "")
+    return {"title": f"roll dataset: {listed}", "institution": INSTITUTION,
+            "references": REFERENCES}
 
 
 def _fsync_path(path: str | os.PathLike, directory: bool = False) -> None:
@@ -374,8 +421,9 @@ def write_netcdf(ds: xr.Dataset, path: str | os.PathLike, inputs: dict | None = 
     Raises
     ------
     ValueError
-        If a variable or coordinate lacks ``units`` or ``long_name`` (the
-        message names it).
+        If a variable or coordinate lacks ``units`` or ``long_name``, a
+        coordinate variable holds NaN, or a flag variable's ``flag_meanings``
+        are not one word per ``flag_values`` entry (the message names it).
     """
     _check_metadata(ds)
     out, encoding = _prepare(ds, inputs)
@@ -391,12 +439,13 @@ def read_netcdf(path: str | os.PathLike) -> xr.Dataset:
 
 def gather_netcdf(paths, out, dim: str, drop=()) -> Path:
     """Concatenate chunk datasets along ``dim`` (sorted by that coordinate), drop
-    the variables ``drop``, and write atomically to ``out``.
+    the variables ``drop``, and write atomically to ``out``.  ``paths`` are file
+    names or datasets already read (e.g. checked by :func:`roll.checks.read_input`).
 
     The chunks' provenance is kept from the first chunk except ``input_hash`` /
     ``inputs_json``, which are recomputed from the chunks' own input hashes so the
     gathered file records exactly what it was made from."""
-    parts = [read_netcdf(p) for p in paths]
+    parts = [p if isinstance(p, xr.Dataset) else read_netcdf(p) for p in paths]
     if not parts:
         raise ValueError("gather_netcdf needs at least one chunk")
     parts = [ds.drop_vars([v for v in drop if v in ds.variables]) for ds in parts]

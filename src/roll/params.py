@@ -155,9 +155,47 @@ class RollParams:
 PHYSICS_KEYS = tuple(k for k in RollParams.field_names() if k not in ("model", "nu", "a", "e"))
 
 
+#: The step guard's accuracy target: at least this many RK4 steps per natural time
+#: scale 2 pi / rho (rho: :func:`spectral_radius`), i.e. h rho <= 2 pi / 16 = 0.39,
+#: seven times inside RK4's stability limit h rho <= 2.785 on the negative real axis
+#: (2.828 on the imaginary one).  Every configured run lies inside it (the coarsest,
+#: smoke's N = 32 at nu = 0.88, has h = T_n / 28), so the guard changes none of them.
+GUARD_STEPS_PER_NATURAL_PERIOD = 16
+#: The most RK4 steps per forcing period the guard may ask for (nu below about 4e-6).
+MAX_EFFECTIVE_STEPS = 1 << 22
+
+
+def spectral_radius(params: RollParams) -> float:
+    """The largest |lambda| of the roll field linearised at rest: the roots of
+    lambda^2 + zeta_eff lambda + k = 0, with zeta_eff = :attr:`RollParams.zeta_effective`
+    and k the largest restoring stiffness dR/dq = 1 + 3 C3 q^2 + 5 C5 q^4 on
+    [qi, q_capsize] (at least the upright value 1).  Under-damped (zeta_eff < 2 sqrt k)
+    it is sqrt k (the natural frequency); over-damped the damping root
+    (zeta_eff + sqrt(zeta_eff^2 - 4 k)) / 2 ~ zeta_eff dominates.  The quadratic
+    damping gamma q'|q'| is zero at rest and not counted."""
+    s_max = max(params.qi ** 2, params.q_capsize ** 2)
+    cands = [0.0, s_max]
+    if params.c5 != 0.0:
+        s_v = -3.0 * params.c3 / (10.0 * params.c5)
+        if 0.0 < s_v < s_max:
+            cands.append(s_v)
+    k = max(1.0, max(1.0 + 3.0 * params.c3 * s + 5.0 * params.c5 * s * s for s in cands))
+    zeta = params.zeta_effective
+    disc = zeta * zeta - 4.0 * k
+    return math.sqrt(k) if disc <= 0.0 else 0.5 * (zeta + math.sqrt(disc))
+
+
 @dataclass(frozen=True)
 class Numerics:
-    """Integration settings shared by every model."""
+    """Integration settings shared by every model.
+
+    ``steps_per_period`` N sets the grid h = T / N of the output (Poincare samples,
+    dense series).  The integrator's own step is bounded by the natural time scale
+    too (the step guard, :meth:`refinement`): where T / N exceeds
+    2 pi / (``GUARD_STEPS_PER_NATURAL_PERIOD`` rho) the forcing grid is refined by an
+    integer factor m, so every m N-th step is still a Poincare sample and every m-th
+    a dense-output point; datasets record m N as ``steps_per_period_effective``.
+    """
 
     steps_per_period: int = 128
     max_events_per_step: int = 256
@@ -165,6 +203,26 @@ class Numerics:
     def __post_init__(self):
         check_range("steps_per_period", self.steps_per_period, 8, 65536, integer=True)
         check_range("max_events_per_step", self.max_events_per_step, 4, 100000, integer=True)
+
+    def refinement(self, params: RollParams) -> int:
+        """The guard's factor m >= 1: the least integer with
+        h = T / (m N) <= 2 pi / (GUARD_STEPS_PER_NATURAL_PERIOD rho); 1 wherever the
+        requested grid already meets the bound (results then unchanged, bit for bit).
+        Raises :class:`ParameterError` (key ``nu``) when m N would exceed
+        :data:`MAX_EFFECTIVE_STEPS`."""
+        n_min = GUARD_STEPS_PER_NATURAL_PERIOD * spectral_radius(params) / params.nu
+        m = max(1, math.ceil(n_min / self.steps_per_period * (1.0 - 1e-12)))
+        if m * self.steps_per_period > MAX_EFFECTIVE_STEPS:
+            nu_min = GUARD_STEPS_PER_NATURAL_PERIOD * spectral_radius(params) / MAX_EFFECTIVE_STEPS
+            raise ParameterError(
+                f"nu = {params.nu!r} is out of range for the step guard: one forcing period "
+                f"needs {m * self.steps_per_period} RK4 steps (at most {MAX_EFFECTIVE_STEPS}); "
+                f"allowed nu >= {nu_min:.3g}", "nu")
+        return m
+
+    def effective_steps(self, params: RollParams) -> int:
+        """RK4 steps per forcing period the kernels take: m N (:meth:`refinement`)."""
+        return self.refinement(params) * self.steps_per_period
 
 
 def check_periods(name: str, value, lo: int = 0, hi: int = 1_000_000) -> int:

@@ -58,7 +58,7 @@ def test_compare_run_rk_matches_model2(run_e05):
     assert float(ds["error_rms_whole"].sel(series="model2")) == 0.0
     assert float(ds["error_rms_whole"].sel(series="rk")) < 1e-6
     assert float(ds["error_rms_steady"].sel(series="eqdamp_pi")) > 0.3
-    assert ds["q"].dims == ("series", "time") and ds["q"].shape[1] == 300 * 64 + 1
+    assert ds["q"].dims == ("series", "tau") and ds["q"].shape[1] == 300 * 64 + 1
     np.testing.assert_allclose(ds["energy"], energy(ds["q"], ds["dq"]), rtol=1e-14)
     # the steady amplitude of Model 2 is far from the small-epsilon assumption
     eps = float(ds["epsilon_steady"].sel(series="model2"))

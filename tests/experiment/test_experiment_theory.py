@@ -91,7 +91,7 @@ def test_free_decay_identification_eqs_5_19_to_5_21():
     # the same from a record predicted by the kernel (linear eq. 5.18 from 10 deg)
     rec = free_decay(ExperimentParams(omega_n=wn, zeta=zeta, a=0.0, n_eff=0.0, c3=0.0, c5=0.0),
                      10.0, duration=6.0, dt=0.002)
-    ident = free_decay_identification(rec["time"].values, np.radians(rec["phi"].values),
+    ident = free_decay_identification(rec["t"].values, np.radians(rec["phi"].values),
                                       np.radians(rec["dphi"].values))
     assert ident["zeta_exact"] == pytest.approx(0.14, abs=half_unit(0.14))  # thesis 0.14
     assert ident["zeta_exact"] == pytest.approx(zeta, abs=1e-7)

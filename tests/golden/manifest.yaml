@@ -39,8 +39,8 @@ goldens:
 # with ROLL_REGEN_GOLDEN=1; tools/regen_goldens.py does that too).
 library_goldens:
   eqdamp_surface_coarse.nc:
-    test: tests/test_eqdamp.py
+    test: tests/eqdamp/test_eqdamp_study.py
     what: a coarse equivalent-damping error surface (qi, nu, e), both readings
   bifurcation_small.nc:
-    test: tests/test_bifurcation.py
+    test: tests/mapping/test_bifurcation.py
     what: one small bifurcation sweep with regimes, exponents and 0-1 statistics

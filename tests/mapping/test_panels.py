@@ -217,7 +217,7 @@ def test_a_run_that_capsized_in_the_transient_is_shown_whole():
     ds = _run("elastic", 1.0, periods=40, a=0.104, z0=0.65, dz0=-0.23)
     assert int(ds["capsized"].values) == 1
     kept = F.steady_state(ds, 20)
-    assert kept.attrs["capsized_before_transient"] == 1 and kept.sizes["time"] == ds.sizes["time"]
+    assert kept.attrs["capsized_before_transient"] == 1 and kept.sizes["tau"] == ds.sizes["tau"]
 
 
 def test_config_cases_have_the_thesis_parameters():

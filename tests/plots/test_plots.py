@@ -45,14 +45,14 @@ def _sim(a, nu=0.88, qi=0.4, capsized=False, n=2000, dt=0.1, periods=40):
     phase = 2 * np.pi * np.arange(periods) / 7.0
     ds = xr.Dataset(
         {
-            "q": ("time", q, {"units": "1", "long_name": "roll angle"}),
-            "dq": ("time", dq, {"units": "1", "long_name": "roll rate"}),
+            "q": ("tau", q, {"units": "1", "long_name": "roll angle"}),
+            "dq": ("tau", dq, {"units": "1", "long_name": "roll rate"}),
             "q_strobe": ("period", 0.3 * np.sin(phase), {"units": "1", "long_name": "strobe q"}),
             "dq_strobe": ("period", 0.2 * np.cos(phase), {"units": "1", "long_name": "strobe dq"}),
             "capsized": ((), np.int8(capsized)),
             "n_impacts": ((), np.int64(3)),
         },
-        coords={"tau": ("time", tau, {"units": "1", "long_name": "nondimensional time"})},
+        coords={"tau": ("tau", tau, {"units": "1", "long_name": "nondimensional time"})},
         attrs={"model": "zhuravlev", "nu": nu, "a": a, "e": 1.0, "qi": qi},
     )
     return ds
@@ -150,7 +150,7 @@ def test_dataset_panels_label_mismatch(tmp_path, sims):
 
 def test_fft_rejects_nonuniform_time(tmp_path):
     ds = _sim(0.02)
-    ds = ds.assign_coords(tau=("time", np.sort(np.random.default_rng(0).uniform(0, 200, 2000)),
+    ds = ds.assign_coords(tau=("tau", np.sort(np.random.default_rng(0).uniform(0, 200, 2000)),
                                ds["tau"].attrs))
     with pytest.raises(ValueError, match="uniform"):
         response.fft_panels([ds], None, tmp_path / "x.png", "3.6", "c")

@@ -204,7 +204,7 @@ def final_run(params: RollParams, q0, dq0, periods: int, numerics: Numerics, ren
     res = np.zeros((n, N_R))
     if n:
         set_threads(threads)
-        N = numerics.steps_per_period
+        N = numerics.effective_steps(params)  # the step guard's m N
         _final_batch(params.model_id, kernel_params(params), _model_K(params),
                      np.ascontiguousarray(q0, float), np.ascontiguousarray(dq0, float),
                      periods, renorm, d0, N, sine_table(N),

@@ -62,7 +62,7 @@ def compare_run(qi: float, nu: float, a: float, e: float, z0: float = 0.01, dz0:
     """rk, model2 and eqdamp (both readings) from one initial condition.
 
     The initial condition is the thesis's (z0, z0'): q0 = q_i + z0, q0' = z0'.
-    Returns a dataset with dims (series, time): ``q``, ``dq``, ``energy`` (eq. 4.32)
+    Returns a dataset with dims (series, tau): ``q``, ``dq``, ``energy`` (eq. 4.32)
     on the dense grid, and per series the steady-state impact count and rate, an
     ``impacts_in_steady_state`` flag, the steady-state range of q, the resulting
     epsilon = q_i / max q and eq. 4.28's zeta_eq at it, and the four errors of
@@ -104,11 +104,11 @@ def compare_run(qi: float, nu: float, a: float, e: float, z0: float = 0.01, dz0:
     zeq = np.array([zeta_eq(e, x) if np.isfinite(x) else np.nan for x in eps])
     ds = xr.Dataset(
         {
-            "q": (("series", "time"), np.stack([trajs[s].dense[:n_t, 0] for s in series]),
+            "q": (("series", "tau"), np.stack([trajs[s].dense[:n_t, 0] for s in series]),
                   var_attrs("1", "roll angle q = phi / phi_c")),
-            "dq": (("series", "time"), np.stack([trajs[s].dense[:n_t, 1] for s in series]),
+            "dq": (("series", "tau"), np.stack([trajs[s].dense[:n_t, 1] for s in series]),
                    var_attrs("1", "roll rate q' = dq/dtau")),
-            "energy": (("series", "time"), np.stack([E[s][:n_t] for s in series]),
+            "energy": (("series", "tau"), np.stack([E[s][:n_t] for s in series]),
                        var_attrs("1", "total energy E(q, q') of the free undamped system, eq. 4.32")),
             "impacts_steady": ("series", np.asarray(per["imp"], dtype=np.int64), var_attrs(
                 "1", "number of impacts after the transient")),
@@ -134,7 +134,7 @@ def compare_run(qi: float, nu: float, a: float, e: float, z0: float = 0.01, dz0:
         },
         coords={
             "series": ("series", np.array(series), var_attrs("1", "model and equivalent-damping reading")),
-            "tau": ("time", np.arange(n_t) * p0.period / N,
+            "tau": ("tau", np.arange(n_t) * p0.period / N,
                     var_attrs("1", "nondimensional time tau = omega_n t")),
         },
     )

@@ -95,11 +95,11 @@ def run_dataset(run: ExperimentRun, t_min: float = 0.0) -> xr.Dataset:
     t = run.t[keep]
     ds = xr.Dataset(
         {
-            "phi": ("time", np.degrees(run.phi[keep]),
+            "phi": ("t", np.degrees(run.phi[keep]),
                     {"units": "degree", "long_name": "roll angle"}),
-            "dphi": ("time", np.degrees(run.dphi[keep]),
+            "dphi": ("t", np.degrees(run.dphi[keep]),
                      {"units": "degree s-1", "long_name": "roll rate"}),
-            "stuck": ("time", run.stuck[keep].astype(np.int8),
+            "stuck": ("t", run.stuck[keep].astype(np.int8),
                       {"units": "1", "long_name": "at rest by dry friction or on the barrier",
                        "flag_values": np.array([0, 1], np.int8),
                        "flag_meanings": "moving stuck"}),
@@ -123,8 +123,9 @@ def run_dataset(run: ExperimentRun, t_min: float = 0.0) -> xr.Dataset:
                                   "flag_values": np.array([0, 1], np.int8),
                                   "flag_meanings": "friction barrier"}),
         },
-        coords={"time": ("time", t, {"units": "s", "long_name": "time"})},
+        coords={"t": ("t", t, {"units": "s", "long_name": "time t since the start of the run"})},
         attrs={
+            "title": f"chapter-5 model run ({run.params.formulation}, {run.params.law} law)",
             "model": "experiment", "formulation": run.params.formulation,
             "law": run.params.law, "motor_speed": run.wave.motor_speed,
             "wave_frequency": run.wave.omega, "eta": run.wave.eta,

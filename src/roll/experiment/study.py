@@ -161,7 +161,8 @@ def calibrate_wave_amplitude(model: Mapping, excitation: Mapping, motor_speed: f
                            {"units": "1", "long_name": "principal wave slope k eta"}),
         },
         coords={"scan_eta": ("scan", etas, {"units": "m", "long_name": "scanned wave amplitude"})},
-        attrs={"motor_speed": motor_speed, "wave_frequency": wave.omega, "periods": periods,
+        attrs={"title": "chapter-5 calibration of the wave amplitude to the reported roll span",
+               "motor_speed": motor_speed, "wave_frequency": wave.omega, "periods": periods,
                "transient": transient, "steps_per_period": steps_per_period,
                "alpha0": wave.alpha0, "wavelength": float(wave.wavelengths()[0])},
     )
@@ -216,12 +217,13 @@ def predict_responses(model: Mapping, excitation: Mapping, motor_speed: float, e
 
     ds = xr.Dataset(
         {
-            "phi": var(("case", "time"), np.degrees(np.stack([r.phi for r in runs])), "degree",
+            "phi": var(("case", "t"), np.degrees(np.stack([r.phi for r in runs])), "degree",
                        "roll angle"),
-            "dphi": var(("case", "time"), np.degrees(np.stack([r.dphi for r in runs])),
+            "dphi": var(("case", "t"), np.degrees(np.stack([r.dphi for r in runs])),
                         "degree s-1", "roll rate"),
-            "stuck": var(("case", "time"), np.nan_to_num(np.stack([r.stuck for r in runs])).astype(np.int8), "1",
-                         "at rest (dry friction or barrier)"),
+            "stuck": var(("case", "t"), np.nan_to_num(np.stack([r.stuck for r in runs])).astype(np.int8), "1",
+                         "at rest (dry friction or barrier)", flag_values=np.array([0, 1], np.int8),
+                         flag_meanings="moving stuck"),
             "phi_max": var("case", hi, "degree", "steady maximum positive roll"),
             "phi_min": var("case", lo, "degree", "steady minimum roll"),
             "reduction": var("case", reduction, "percent",
@@ -251,11 +253,12 @@ def predict_responses(model: Mapping, excitation: Mapping, motor_speed: float, e
                                     "1 on the barrier, 0 held by dry friction"),
         },
         coords={
-            "time": ("time", t, {"units": "s", "long_name": "time"}),
+            "t": ("t", t, {"units": "s", "long_name": "time t since the start of the run"}),
             "barrier": ("case", np.array([np.nan if b is None else b for b in cases]),
                         {"units": "degree", "long_name": "barrier angle phi_i (NaN: no barrier)"}),
         },
-        attrs={"motor_speed": motor_speed, "wave_frequency": wave.omega, "eta": eta,
+        attrs={"title": f"chapter-5 predicted responses, {law} law, with and without the barrier",
+               "motor_speed": motor_speed, "wave_frequency": wave.omega, "eta": eta,
                "law": law, "periods": periods, "transient": transient,
                "steps_per_period": steps_per_period, "t_steady": t_min,
                "moment_amplitude": float(wave.table(model_params(model).omega_n)[0, 0])},
@@ -302,7 +305,8 @@ def excitation_sensitivity(model: Mapping, excitation: Mapping, motor_speed: flo
                             {"units": "degree", "long_name": "barrier angle (NaN: no barrier)"}),
                 "scale": ("scale", np.array(scales), {"units": "1", "long_name":
                                                       "wave amplitude / calibrated amplitude"})},
-        attrs={"motor_speed": motor_speed, "eta": eta, "periods": periods,
+        attrs={"title": "chapter-5 sensitivity of the roll reduction to the wave amplitude",
+               "motor_speed": motor_speed, "eta": eta, "periods": periods,
                "transient": transient, "steps_per_period": steps_per_period})
 
 
@@ -316,13 +320,15 @@ def free_decay(params: ExperimentParams, phi0_deg: float = 10.0, duration: float
     periods = max(1, int(math.ceil(duration / wave.period)))
     run = simulate(params.replace(barrier_deg=None), wave, periods, steps, phi0_deg=phi0_deg)
     ds = xr.Dataset(
-        {"phi": ("time", np.degrees(run.phi), {"units": "degree", "long_name": "roll angle"}),
-         "dphi": ("time", np.degrees(run.dphi), {"units": "degree s-1", "long_name": "roll rate"}),
-         "stuck": ("time", run.stuck.astype(np.int8), {"units": "1", "long_name": "at rest"})},
-        coords={"time": ("time", run.t, {"units": "s", "long_name": "time"})},
+        {"phi": ("t", np.degrees(run.phi), {"units": "degree", "long_name": "roll angle"}),
+         "dphi": ("t", np.degrees(run.dphi), {"units": "degree s-1", "long_name": "roll rate"}),
+         "stuck": ("t", run.stuck.astype(np.int8), {"units": "1", "long_name": "at rest",
+                                                    "flag_values": np.array([0, 1], np.int8),
+                                                    "flag_meanings": "moving stuck"})},
+        coords={"t": ("t", run.t, {"units": "s", "long_name": "time t since the start of the run"})},
         attrs={"phi0_deg": phi0_deg, "n_sticks": run.n_sticks, "n_events": run.n_events},
     )
-    return ds.sel(time=slice(0.0, duration + 1e-9))
+    return ds.sel(t=slice(0.0, duration + 1e-9))
 
 
 def free_decay_records(model: Mapping, phi0_deg: float = 10.0, duration: float = 8.0,
@@ -333,13 +339,14 @@ def free_decay_records(model: Mapping, phi0_deg: float = 10.0, duration: float =
     full = model_params(model)
     lin = full.replace(a=0.0, n_eff=0.0, c3=0.0, c5=0.0)
     out = {}
-    attrs = {"phi0_deg": phi0_deg, "zeta": full.zeta, "omega_n": full.omega_n}
+    attrs = {"title": "chapter-5 free decay, linear and full model (Fig. 5.28)",
+             "phi0_deg": phi0_deg, "zeta": full.zeta, "omega_n": full.omega_n}
     for name, p in (("linear", lin), ("full", full)):
         ds = free_decay(p, phi0_deg, duration, dt)
         out[f"phi_{name}"] = ds["phi"].assign_attrs(long_name=f"roll angle, {name} model")
         out[f"dphi_{name}"] = ds["dphi"].assign_attrs(long_name=f"roll rate, {name} model")
         try:
-            ident = free_decay_identification(ds["time"].values, np.radians(ds["phi"].values),
+            ident = free_decay_identification(ds["t"].values, np.radians(ds["phi"].values),
                                               np.radians(ds["dphi"].values))
             attrs.update({f"{name}_zeta_5_19": ident["zeta_5_19"],
                           f"{name}_zeta_exact": ident["zeta_exact"],
@@ -348,7 +355,7 @@ def free_decay_records(model: Mapping, phi0_deg: float = 10.0, duration: float =
         except ParameterError as err:
             attrs[f"{name}_identification"] = str(err)
         stuck = ds["stuck"].values
-        attrs[f"{name}_rest_time"] = float(ds["time"].values[np.argmax(stuck)]) \
+        attrs[f"{name}_rest_time"] = float(ds["t"].values[np.argmax(stuck)]) \
             if stuck.any() and stuck[-1] else math.nan
         attrs[f"{name}_rest_angle"] = float(ds["phi"].values[-1])
     return xr.Dataset(out, attrs=attrs)

@@ -101,7 +101,7 @@ def identification_table(inputs: Mapping | None = None, thesis: Mapping | None =
     if decay is None:
         rec = free_decay(ExperimentParams(omega_n=x["omega_n_decay"], zeta=x["zeta_decay"], a=0.0,
                                           n_eff=0.0, c3=0.0, c5=0.0), x["phi0_decay_deg"])
-        decay = free_decay_identification(rec["time"].values, np.radians(rec["phi"].values),
+        decay = free_decay_identification(rec["t"].values, np.radians(rec["phi"].values),
                                           np.radians(rec["dphi"].values))
     row("linear damping ratio", "zeta", "5.19", "two successive peaks of the predicted linear "
         "free decay (eq. 5.18) from 10 deg", th["zeta"], decay["zeta_5_19"], decay["zeta_exact"],

@@ -68,6 +68,7 @@ class BatchResult:
     final: np.ndarray  # (n, 2) physical state at the end (NaN if capsized)
     strobe: np.ndarray  # (n, keep, 2) last `keep` stroboscopic samples
     impacts_window: np.ndarray  # impacts between the first and last kept sample
+    steps_per_period_effective: int = 0  # RK4 steps per period taken (the step guard's m N)
 
     @property
     def capsized(self) -> np.ndarray:
@@ -90,8 +91,16 @@ DEFAULT_LANE_WIDTH = 64
 
 def run_batch(params: RollParams, q0, dq0, periods: int, numerics: Numerics = Numerics(),
               threads: int = 1, keep_periods: int = 0, kernel: str = "lanes",
-              lane_width: int = DEFAULT_LANE_WIDTH) -> BatchResult:
-    """Integrate every (q0[i], dq0[i]) for ``periods`` forcing periods."""
+              lane_width: int = DEFAULT_LANE_WIDTH, progress=None) -> BatchResult:
+    """Integrate every (q0[i], dq0[i]) for ``periods`` forcing periods.
+
+    ``progress``, if given, is called with the number of trajectories finished
+    after each chunk (the lane kernel then runs in about 100 chunks; every
+    trajectory is independent, so the results are the same).
+
+    The kernels take m N steps per period, m from the step guard
+    (:meth:`roll.params.Numerics.refinement`; m = 1, the grid as asked, wherever
+    T / N meets the natural-time-scale bound)."""
     if kernel not in KERNELS:
         raise ParameterError(f"kernel = {kernel!r} is not one of {KERNELS}", "kernel")
     check_periods("lane_width", lane_width, 1, 4096)
@@ -103,9 +112,9 @@ def run_batch(params: RollParams, q0, dq0, periods: int, numerics: Numerics = Nu
         raise ParameterError("q0 and dq0 must have the same length", "q0")
     if q0.size and (np.any(q0 < params.qi) or np.any(q0 >= params.q_capsize)):
         raise ParameterError(f"q0 out of range: allowed [qi, q_capsize) = [{params.qi}, {params.q_capsize})", "q0")
+    N = numerics.effective_steps(params)
     set_threads(threads)
     n = q0.size
-    N = numerics.steps_per_period
     status = np.zeros(n, np.int8)
     tau_end = np.zeros(n)
     n_imp = np.zeros(n, np.int64)
@@ -122,11 +131,16 @@ def run_batch(params: RollParams, q0, dq0, periods: int, numerics: Numerics = Nu
                       numerics.max_events_per_step, keep,
                       status, tau_end, n_imp, n_stick, final, strobe, imp_window)
     elif n:
-        n_blocks = max(1, min(4 * threads, -(-n // lane_width)))
-        lanes_kernel(params.model_id, p, q0, dq0, np.arange(n), periods * N, N, table,
-                     numerics.max_events_per_step, keep, lane_width, n_blocks,
-                     status, tau_end, n_imp, n_stick, final, strobe, imp_window)
-    return BatchResult(status, tau_end, n_imp, n_stick, final, strobe, imp_window)
+        step = n if progress is None else max(4 * threads * lane_width, -(-n // 100))
+        for start in range(0, n, step):
+            order = np.arange(start, min(start + step, n))
+            n_blocks = max(1, min(4 * threads, -(-order.size // lane_width)))
+            lanes_kernel(params.model_id, p, q0, dq0, order, periods * N, N, table,
+                         numerics.max_events_per_step, keep, lane_width, n_blocks,
+                         status, tau_end, n_imp, n_stick, final, strobe, imp_window)
+            if progress is not None:
+                progress(order.size)
+    return BatchResult(status, tau_end, n_imp, n_stick, final, strobe, imp_window, N)
 
 
 # --------------------------------------------------------------------------- #

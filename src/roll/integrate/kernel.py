@@ -257,8 +257,10 @@ def integrate_kernel(model, p, mode, x0, x1, n_steps, N, table,
 
     Outputs are written in place: ``strobe[k]`` = physical (q, q') at tau = k T
     (rows after a capsize are NaN), impact times and pre/post-impact physical
-    velocities up to the arrays' capacity, and, when ``dense`` has n_steps + 1
-    rows, (q, q', x0, x1, mode) at every grid point.
+    velocities up to the arrays' capacity, and, when ``dense`` has n_steps / s + 1
+    rows for a divisor s of n_steps, (q, q', x0, x1, mode) at every s-th grid
+    point (s = 1: every grid point; s = m: the requested grid of a run the step
+    guard refined by m, see :meth:`roll.params.Numerics.refinement`).
 
     Returns (status, tau_end, mode, x0, x1, n_impacts, n_sticks, stuck_time, n_events).
     """
@@ -267,7 +269,9 @@ def integrate_kernel(model, p, mode, x0, x1, n_steps, N, table,
     fst = np.zeros(6)
     init_state(model, p, mode, x0, x1, table, ist, fst)
     fst[F_TEND] = n_steps * h
-    want_dense = dense.shape[0] == n_steps + 1
+    n_dense = dense.shape[0] - 1
+    want_dense = n_dense > 0 and n_steps % n_dense == 0
+    stride = n_steps // n_dense if want_dense else 1
     n_strobe = strobe.shape[0]
     q, dq = M.to_physical(model, ist[I_MODE], fst[F_X0], fst[F_X1], p)
     if n_strobe > 0:
@@ -279,10 +283,11 @@ def integrate_kernel(model, p, mode, x0, x1, n_steps, N, table,
         advance_step(model, p, n, N, table, ist, fst, imp_t, imp_pre, imp_post, max_events)
         if ist[I_STATUS] != STATUS_OK:
             break
-        if want_dense or (n + 1) % N == 0:
+        at_dense = want_dense and (n + 1) % stride == 0
+        if at_dense or (n + 1) % N == 0:
             q, dq = M.to_physical(model, ist[I_MODE], fst[F_X0], fst[F_X1], p)
-            if want_dense:
-                record_dense(dense, n + 1, q, dq, ist, fst)
+            if at_dense:
+                record_dense(dense, (n + 1) // stride, q, dq, ist, fst)
             kk = (n + 1) // N
             if (n + 1) % N == 0 and kk < n_strobe:
                 strobe[kk, 0] = q
@@ -294,8 +299,8 @@ def integrate_kernel(model, p, mode, x0, x1, n_steps, N, table,
             strobe[kk, 0] = np.nan
             strobe[kk, 1] = np.nan
         if want_dense:
-            nlast = int(tau_end // h) + 1
-            for i in range(nlast, n_steps + 1):
+            nlast = int(tau_end // h) // stride + 1
+            for i in range(nlast, n_dense + 1):
                 for c in range(5):
                     dense[i, c] = np.nan
     return (ist[I_STATUS], tau_end, ist[I_MODE], fst[F_X0], fst[F_X1], ist[I_NIMP],

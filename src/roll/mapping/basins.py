@@ -19,7 +19,7 @@ import xarray as xr
 
 from roll.integrate.batch import run_batch
 from roll.integrate.kernel import STATUS_MEANINGS
-from roll.io import var_attrs
+from roll.io import flag_attrs, var_attrs
 from roll.mapping.attractors import LABEL_CAPSIZED, LABEL_OUTSIDE, label_attractors
 from roll.mapping.sampling import basin_grid
 from roll.params import Numerics, ParameterError, RollParams, check_periods
@@ -32,8 +32,8 @@ __all__ = ["BASIN_OUTSIDE", "BASIN_SAFE", "BASIN_CAPSIZED", "BASIN_MEANINGS", "L
 BASIN_OUTSIDE, BASIN_SAFE, BASIN_CAPSIZED = 0, 1, 2
 BASIN_MEANINGS = "outside_grazing_orbit safe capsized"
 LABEL_OTHER = -3  # a periodic attractor beyond the max_attractors largest basins
-ATTRACTOR_MEANINGS = ("other_periodic_attractor outside_grazing_orbit capsized "
-                      "unresolved_not_periodic_in_window; values >= 1 are attractor_id")
+ATTRACTOR_MEANINGS = ("other_periodic_attractor", "outside_grazing_orbit", "capsized",
+                      "unresolved_not_periodic_in_window")  # values -3 .. 0; m >= 1: attractor_m
 DEFAULT_WINDOW = 64
 DEFAULT_MAX_ATTRACTORS = 16
 
@@ -46,12 +46,13 @@ def stability_fraction(n_safe: int, n_inside: int) -> tuple[float, float]:
     return s, float(np.sqrt(s * (1.0 - s) / n_inside))
 
 
-def _one_basin(params, z0, dz0, inside, periods, numerics, threads, window, max_attractors):
+def _one_basin(params, z0, dz0, inside, periods, numerics, threads, window, max_attractors,
+               progress=None):
     """Arrays of one basin (one forcing amplitude) on a prepared grid."""
     iz, iv = np.nonzero(inside)
     keep = min(window, periods + 1)
     res = run_batch(params, z0[iz] + params.qi, dz0[iv], periods, numerics, threads,
-                    keep_periods=keep)
+                    keep_periods=keep, progress=progress)
     shape = inside.shape
     basin = np.full(shape, BASIN_OUTSIDE, np.int8)
     basin[iz, iv] = np.where(res.capsized, BASIN_CAPSIZED, BASIN_SAFE)
@@ -95,11 +96,13 @@ def _one_basin(params, z0, dz0, inside, periods, numerics, threads, window, max_
 def basin_sweep(params: RollParams, a_values, n: int, periods: int,
                 numerics: Numerics = Numerics(), threads: int = 1,
                 window: int = DEFAULT_WINDOW, max_attractors: int = DEFAULT_MAX_ATTRACTORS,
-                ) -> xr.Dataset:
+                progress=None) -> xr.Dataset:
     """Safe basins for every forcing amplitude in ``a_values`` (dimension ``a``).
 
     Each amplitude is integrated independently, so a sweep split into chunks of
-    ``a`` and concatenated is identical to the whole sweep.
+    ``a`` and concatenated is identical to the whole sweep.  ``progress``, if
+    given, is called with the number of trajectories finished (of
+    ``len(a_values)`` x the points inside the grazing orbit) as they finish.
     """
     periods = check_periods("periods", periods, 1)
     window = check_periods("window", window, 2, 100000)
@@ -109,7 +112,7 @@ def basin_sweep(params: RollParams, a_values, n: int, periods: int,
         raise ParameterError("a: the sweep needs at least one amplitude", "a")
     z0, dz0, inside = basin_grid(params, n)
     parts = [_one_basin(params.replace(a=float(a)), z0, dz0, inside, periods, numerics,
-                        threads, window, max_attractors) for a in a_values]
+                        threads, window, max_attractors, progress) for a in a_values]
 
     def stack(key):
         return np.stack([p[key] for p in parts])
@@ -133,8 +136,12 @@ def basin_sweep(params: RollParams, a_values, n: int, periods: int,
                 flag_meanings="outside_grazing_orbit " + " ".join(STATUS_MEANINGS))),
             "attractor": (grid, stack("attractor"), var_attrs(
                 "1", "attractor reached (value of the attractor_id coordinate)",
-                flag_values=np.array([LABEL_OTHER, LABEL_OUTSIDE, LABEL_CAPSIZED, 0], np.int16),
-                flag_meanings=ATTRACTOR_MEANINGS)),
+                comment="values >= 1 are the attractor_id of the attractor reached",
+                **flag_attrs([LABEL_OTHER, LABEL_OUTSIDE, LABEL_CAPSIZED, 0,
+                              *range(1, max_attractors + 1)],
+                             [*ATTRACTOR_MEANINGS,
+                              *(f"attractor_{m}" for m in range(1, max_attractors + 1))],
+                             dtype=np.int16))),
             "period": (grid, stack("period"), var_attrs(
                 "1", "stroboscopic period of the safe trajectory",
                 comment="0: no period <= 32 in the window; -1: capsized or outside the orbit")),
@@ -173,6 +180,7 @@ def basin_sweep(params: RollParams, a_values, n: int, periods: int,
             **{k: v for k, v in params.as_dict().items() if k != "a"},
             "periods": periods,
             "steps_per_period": numerics.steps_per_period,
+            "steps_per_period_effective": numerics.effective_steps(params),
             "max_events_per_step": numerics.max_events_per_step,
             "grid_n": int(len(z0)),
             "attractor_window": window,
@@ -187,10 +195,12 @@ def basin_sweep(params: RollParams, a_values, n: int, periods: int,
 
 
 def compute_basin(params: RollParams, n: int, periods: int, numerics: Numerics = Numerics(),
-                  threads: int = 1, window: int = DEFAULT_WINDOW) -> xr.Dataset:
+                  threads: int = 1, window: int = DEFAULT_WINDOW, progress=None) -> xr.Dataset:
     """One basin (the amplitude of ``params``); S_f and its standard error are
-    also global attributes ``stability_fraction`` / ``stability_fraction_stderr``."""
-    ds = basin_sweep(params, [params.a], n, periods, numerics, threads, window).isel(a=0)
+    also global attributes ``stability_fraction`` / ``stability_fraction_stderr``.
+    ``progress``: as in :func:`basin_sweep`."""
+    ds = basin_sweep(params, [params.a], n, periods, numerics, threads, window,
+                     progress=progress).isel(a=0)
     ds.attrs.update(
         a=params.a,
         n_safe=int(ds.n_safe),

@@ -34,7 +34,7 @@ _LONG_NAMES = {"a": "excitation amplitude a", "nu": "excitation frequency ratio 
 def bifurcation_sweep(params: RollParams, parameter: str, values, n_ic: int = 32, seed: int = 0,
                       numerics: Numerics = Numerics(),
                       settings: ClassifySettings = ClassifySettings(), threads: int = 1,
-                      n_samples: int = 64) -> xr.Dataset:
+                      n_samples: int = 64, progress=None) -> xr.Dataset:
     """Classify ``n_ic`` grazing-orbit initial conditions at every value of
     ``parameter`` ("a" or "nu"; the other parameters are those of ``params``).
 
@@ -42,7 +42,8 @@ def bifurcation_sweep(params: RollParams, parameter: str, values, n_ic: int = 32
     ``q``/``dq`` samples after settling, and per trajectory ``regime`` (flag
     variable, :data:`roll.analysis.regimes.REGIMES`), ``period``, ``impacts_per_cycle``,
     ``impacts_per_period``, ``lyapunov``, ``zero_one`` and the settling record;
-    per value ``regime_count`` and ``rollover_fraction``.
+    per value ``regime_count`` and ``rollover_fraction``.  ``progress``, if given,
+    is called with 1 after each value of the sweep.
     """
     if parameter not in SWEEP_PARAMETERS:
         raise ParameterError(f"parameter = {parameter!r} is not one of {SWEEP_PARAMETERS}",
@@ -56,6 +57,8 @@ def bifurcation_sweep(params: RollParams, parameter: str, values, n_ic: int = 32
     for v in values:
         p = params.replace(**{parameter: float(v)})  # validates the value's range
         runs.append(classify_batch(p, z0 + p.qi, dz0, numerics, settings, threads, n_samples))
+        if progress is not None:
+            progress(1)
 
     def stack(name, dtype=None):
         arr = np.stack([getattr(r, name) for r in runs])

@@ -53,8 +53,10 @@ def erosion_recovery(a, sf) -> float:
 
 
 def stability_map(params: RollParams, nu_values, a_values, n: int, periods: int,
-                  numerics: Numerics = Numerics(), threads: int = 1) -> xr.Dataset:
-    """S_f over a (nu, a) grid (the integrity chart), with erosion thresholds per nu."""
+                  numerics: Numerics = Numerics(), threads: int = 1, progress=None) -> xr.Dataset:
+    """S_f over a (nu, a) grid (the integrity chart), with erosion thresholds per nu.
+    ``progress``, if given, is called with the number of trajectories finished (of
+    ``len(nu_values) * len(a_values)`` x the points inside the grazing orbit)."""
     periods = check_periods("periods", periods, 1)
     nu_values = np.asarray(nu_values, dtype=float).ravel()
     a_values = np.asarray(a_values, dtype=float).ravel()
@@ -69,7 +71,7 @@ def stability_map(params: RollParams, nu_values, a_values, n: int, periods: int,
     for i, nu in enumerate(nu_values):
         for j, a in enumerate(a_values):
             res = run_batch(params.replace(nu=float(nu), a=float(a)), q0, dq0, periods,
-                            numerics, threads)
+                            numerics, threads, progress=progress)
             sf[i, j], se[i, j] = stability_fraction(int(np.sum(res.status == 0)), n_inside)
     onset = np.array([erosion_thresholds(a_values, row)[0] for row in sf])
     full = np.array([erosion_thresholds(a_values, row)[1] for row in sf])

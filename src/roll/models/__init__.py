@@ -59,6 +59,8 @@ Plain Python, the parameter layer's view:
   the kernel as ``p[P_K]`` (Ivanov's K for ``model2``; 0 otherwise).
 * ``NATIVE_NAMES``: ((name, long name) of x0, (name, long name) of x1), the
   variable names of the native state in trajectory datasets.
+* ``MODE_MEANINGS``: one word per mode 0, 1, ... (the ``flag_meanings`` of the
+  ``mode`` variable of trajectory datasets).
 
 A new model also needs its name in :data:`roll.params.MODELS`, a branch in each
 numba dispatcher below, and, for the lane kernel's fast path, a constant-id
@@ -221,6 +223,11 @@ def kernel_params(params) -> tuple:
 def native_names(model: str) -> tuple:
     """((name, long name) of x0, (name, long name) of x1) of the model's native state."""
     return MODULES[model].NATIVE_NAMES
+
+
+def mode_meanings(model: str) -> tuple:
+    """One word per mode 0, 1, ... of the model (``flag_meanings`` of ``mode``)."""
+    return MODULES[model].MODE_MEANINGS
 
 
 @njit(cache=True)

@@ -17,6 +17,7 @@ from roll.params import P_A, P_C3, P_C5, P_GAMMA, P_QI, P_ZETA
 
 N_SURFACES = 1
 NATIVE_NAMES = (("z", "Zhuravlev coordinate z"), ("dz", "Zhuravlev velocity z'"))
+MODE_MEANINGS = ("z_nonnegative", "z_negative")  # mode 0, 1: bit 0 = sgn(z)
 
 
 def restitution(params) -> float:

@@ -8,6 +8,7 @@ convention of eq. 3.3.  Eq. 4.31 prints (1 - e^2) nu / (2 pi); the parameter
 :attr:`roll.params.RollParams.zeta_effective`; impacts stay elastic.
 """
 from roll.models.elastic import (  # noqa: F401  (re-exported: same field, larger damping)
+    MODE_MEANINGS,
     N_SURFACES,
     NATIVE_NAMES,
     event,

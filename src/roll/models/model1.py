@@ -14,6 +14,7 @@ dz'/dz = -(1-e) |z'| delta(z) sgn(...) integrates to
 import math
 
 from roll.models.elastic import (  # noqa: F401  (re-exported: same smooth field)
+    MODE_MEANINGS,
     N_SURFACES,
     NATIVE_NAMES,
     event,

@@ -21,6 +21,9 @@ from roll.params import P_A, P_C3, P_C5, P_GAMMA, P_K, P_QI, P_ZETA
 
 N_SURFACES = 2
 NATIVE_NAMES = (("s", "Ivanov coordinate s"), ("v", "Ivanov velocity v"))
+#: modes 0-3: bit 0 = sgn(s), bit 1 = sgn(v)
+MODE_MEANINGS = ("s_nonnegative_v_nonnegative", "s_negative_v_nonnegative",
+                 "s_nonnegative_v_negative", "s_negative_v_negative")
 
 
 def restitution(params) -> float:

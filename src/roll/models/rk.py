@@ -12,6 +12,7 @@ from roll.params import P_QCAP, P_QI
 
 N_SURFACES = 1
 NATIVE_NAMES = (("q_native", "roll angle q (native)"), ("dq_native", "roll rate q' (native)"))
+MODE_MEANINGS = ("smooth",)  # one mode
 
 
 def restitution(params) -> float:

@@ -72,7 +72,7 @@ def _window(ds, i, show_s):
     """Samples shown: the last ``show_s`` seconds of the record (None: the whole
     steady window t >= transient), or, for a run that capsized before that, the
     whole run up to the capsize."""
-    t = ds["time"].values
+    t = ds["t"].values
     phi = ds["phi"].values[i]
     keep = t >= ds.attrs["t_steady"] - 1e-9
     if show_s is not None:
@@ -105,7 +105,7 @@ def time_history_figure(ds: xr.Dataset, out, thesis: str, caption: str, show_s=N
     def draw(ax, k):
         i = cases[k]
         ok = _window(ds, i, show_s)
-        t = ds["time"].values[ok]
+        t = ds["t"].values[ok]
         ax.plot(t, ds["phi"].values[i][ok], color=style.CYCLE[0], linewidth=0.7)
         _barrier(ax, ds, i)
         if t.size:
@@ -127,7 +127,7 @@ def fft_figure(ds: xr.Dataset, out, thesis: str, caption: str, show_s=None, case
         ok = _window(ds, i, show_s)
         phi = ds["phi"].values[i][ok]
         if phi.size >= 16:
-            dt = float(np.median(np.diff(ds["time"].values[ok])))
+            dt = float(np.median(np.diff(ds["t"].values[ok])))
             om, amp = amplitude_spectrum(phi, dt, window="hann", detrend=False)
             shown = om <= omega_max
             ax.plot(om[shown], amp[shown], color=style.CYCLE[0], linewidth=0.8)
@@ -167,7 +167,7 @@ def morlet_figure(ds: xr.Dataset, out, thesis: str, caption: str, dt: float = 0.
     maps = []
     for i in cases:
         ok = _window(ds, i, show_s)
-        t = ds["time"].values[ok]
+        t = ds["t"].values[ok]
         maps.append(scalogram(t, ds["phi"].values[i][ok], dt, scales) if t.size > 16 else None)
 
     def draw(ax, k):
@@ -203,7 +203,7 @@ def sticking_figure(ds: xr.Dataset, case: int, out, thesis: str, caption: str,
     if not math.isfinite(t0):
         t0, t1, ang, on_b = longest_stick(ds, case, steady=False)
         where_t = "whole record"
-    t = ds["time"].values
+    t = ds["t"].values
     if not math.isfinite(t0):
         t0 = t1 = float(ds.attrs["t_steady"])
     keep = (t >= t0 - pad_s) & (t <= t1 + pad_s) & np.isfinite(ds["phi"].values[case])
@@ -316,7 +316,7 @@ def free_decay_figure(ds: xr.Dataset, out, thesis: str, caption: str):
     """Predicted free decay from rest at phi_0 (Fig. 5.28): linear eq. 5.18 with
     the identified zeta, omega_n, and the full eq. 5.12 with dry friction."""
     def draw(ax, k):
-        t = ds["time"].values
+        t = ds["t"].values
         ax.plot(t, ds["phi_linear"].values, color=style.CYCLE[0],
                 label=rf"eq. 5.18: $\zeta$ = {ds.attrs['zeta']:g}, "
                       rf"$\omega_n$ = {ds.attrs['omega_n']:g} rad/s")

@@ -306,7 +306,7 @@ def combined_panels(datasets, labels, out, thesis_figure: str, caption: str,
 def _xy(ds: xr.Dataset, var: str, t_window) -> tuple[np.ndarray, np.ndarray]:
     """Abscissa and values of ``var``: ``tau`` for time series, else its dimension."""
     dim = ds[var].dims[0]
-    if dim == "time":
+    if dim == "tau":
         return tuple(_series(ds, [var], t_window))
     y = np.asarray(ds[var].values, dtype=float)
     x = np.asarray(ds[dim].values, dtype=float) if dim in ds.coords else np.arange(y.size)
@@ -371,7 +371,7 @@ def overlay_panels(groups, group_labels, series_labels, out, thesis_figure: str,
 
     first = groups[0][0]
     dims = {first[v].dims[0] for v in variables}
-    xlabel = LABELS["tau"] if dims == {"time"} else ", ".join(sorted(dims))
+    xlabel = LABELS["tau"] if dims == {"tau"} else ", ".join(sorted(dims))
     titles = [str(group_labels[i // ncols]) for i in range(len(groups) * ncols)]
     flat = _flat_texts(texts, len(groups), ncols)
     if texts_in_title:
