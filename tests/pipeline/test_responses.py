@@ -40,7 +40,9 @@ def test_responses_module_imports_only_params():
         return {n for n in names if n and n.startswith("roll")}
 
     assert roll_imports(F.__file__) == {"roll.params", "roll.analysis.regimes",
-                                        "roll.pipeline.common"}
+                                        "roll.pipeline.common", "roll.checks"}
+    # the dataset checks read NetCDF through roll.io only
+    assert roll_imports(Path(F.__file__).parents[1] / "checks.py") == {"roll.io"}
     assert roll_imports(C.__file__) == {"roll.params"}
     regimes = Path(F.__file__).parents[1] / "analysis" / "regimes.py"
     assert roll_imports(regimes) == {"roll.params"}
@@ -125,9 +127,9 @@ def _dataset(periods=10, N=8, nu=0.88):
     h = 2 * math.pi / nu / N
     tau = np.arange(periods * N + 1) * h
     return xr.Dataset(
-        {"q": ("time", np.sin(tau)), "q_strobe": ("period", np.arange(periods + 1.0)),
+        {"q": ("tau", np.sin(tau)), "q_strobe": ("period", np.arange(periods + 1.0)),
          "impact_time": ("impact", np.array([1.0, 30.0, 60.0]))},
-        coords={"tau": ("time", tau), "period": ("period", np.arange(periods + 1))},
+        coords={"tau": ("tau", tau), "period": ("period", np.arange(periods + 1))},
         attrs={"steps_per_period": N, "nu": nu, "transient": 0},
     )
 
@@ -137,7 +139,7 @@ def test_steady_state():
     out = F.steady_state(ds, 4)
     T = 2 * math.pi / 0.88
     assert out["tau"].values[0] == pytest.approx(4 * T)
-    assert out.sizes["time"] == 6 * 8 + 1
+    assert out.sizes["tau"] == 6 * 8 + 1
     assert list(out["period"].values) == [4, 5, 6, 7, 8, 9, 10]
     assert list(out["impact_time"].values) == [30.0, 60.0]
     assert out.attrs["transient"] == 4 and ds.attrs["transient"] == 0

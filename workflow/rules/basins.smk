@@ -118,6 +118,7 @@ else:
         params:
             dim="a",
             drop=BF.SF_DROP,
+            expect=lambda w, input: BF.expectations(config, BASIN_PLAN, input.chunks),
         log:
             "results/logs/sf/{sweep}_gather.log",
         wildcard_constraints:
@@ -191,6 +192,7 @@ else:
         params:
             dim="nu",
             drop=[],
+            expect=lambda w, input: BF.expectations(config, BASIN_PLAN, input.chunks),
         log:
             "results/logs/maps/{map}_gather.log",
         wildcard_constraints:
@@ -240,6 +242,7 @@ rule basin_figure:
         figure=figure_entry,
         caption=physics_caption,
         physics=config["physics"],
+        expect=lambda w, input: BF.expectations(config, BASIN_PLAN, input.data),
     log:
         "results/logs/figures/{fig}.log",
     benchmark:
@@ -268,6 +271,7 @@ rule basin_figure_convergence:
         figure={"kind": "convergence", "thesis": "convergence"},
         caption=lambda w: caption_text("extra_basin_convergence"),
         physics=config["physics"],
+        expect=lambda w, input: BF.expectations(config, BASIN_PLAN, input.data),
     log:
         "results/logs/figures/extra_basin_convergence.log",
     benchmark:
@@ -287,6 +291,8 @@ rule basin_thresholds:
         lib=lib_deps("workflow/scripts/basin_thresholds.py"),
     output:
         "results/tables/basin_thresholds.csv",
+    params:
+        expect=lambda w, input: BF.expectations(config, BASIN_PLAN, [*input.sf, *input.maps]),
     log:
         "results/logs/tables/basin_thresholds.log",
     conda:

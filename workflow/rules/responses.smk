@@ -73,6 +73,7 @@ rule simulate_searched:
         "results/sims/{case}.nc",
     params:
         case=lambda w: RESPONSES.case(w.case),
+        expect=lambda w, input: R.expectations(RESPONSES, [input.search]),
     log:
         "results/logs/simulate/{case}.log",
     benchmark:
@@ -95,6 +96,8 @@ rule panel_search_table:
     output:
         report("results/tables/panel_search.csv", caption="../report/panel_search.rst",
                category="Tables"),
+    params:
+        expect=lambda w, input: R.expectations(RESPONSES, input.searches),
     log:
         "results/logs/tables/panel_search.log",
     conda:
@@ -118,6 +121,7 @@ rule response_figure:
         figure=figure_entry,
         caption=lambda w: caption_text(
             w.fig, R.run_note(FIGURES[w.fig], config["physics"], config["numerics"])),
+        expect=lambda w, input: R.expectations(RESPONSES, input.sims),
     log:
         "results/logs/figures/{fig}.log",
     benchmark:

@@ -3,7 +3,10 @@ import sys
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w", buffering=1)  # noqa: F821
 
+from roll.checks import one_line_errors, read_inputs  # noqa: E402
 from roll.io import gather_netcdf  # noqa: E402
 
-gather_netcdf(snakemake.input.chunks, snakemake.output[0], snakemake.params.dim,  # noqa: F821
-              drop=snakemake.params.drop)  # noqa: F821
+one_line_errors()
+sm = snakemake  # noqa: F821
+gather_netcdf(read_inputs(sm.input.chunks, sm.params.expect), sm.output[0], sm.params.dim,
+              drop=sm.params.drop)

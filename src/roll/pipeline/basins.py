@@ -309,11 +309,59 @@ def thresholds_rows(sf_by_name: Mapping, maps_by_name: Mapping) -> list[dict]:
     return rows
 
 
-def by_name(paths) -> dict:
-    """The datasets at ``paths`` by file stem (the sweep and chart names)."""
-    from roll.io import read_netcdf  # noqa: PLC0415 - xarray only when reading
+def by_name(paths, expect: Mapping | None = None) -> dict:
+    """The datasets at ``paths`` by file stem (the sweep and chart names), each read
+    and checked by :func:`roll.checks.read_input` against ``expect[path]``."""
+    from roll.checks import read_input  # noqa: PLC0415 - xarray only when reading
 
-    return {Path(p).stem: read_netcdf(p) for p in paths}
+    expect = expect or {}
+    return {Path(p).stem: read_input(p, expect.get(str(p))) for p in paths}
+
+
+#: Variables each consumer of a basin-stage dataset needs, by results/ folder.
+NEEDED = {"basins": ["basin", "z0", "dz0", "stability_fraction"],
+          "sf": ["stability_fraction", "stability_fraction_stderr"],
+          "maps": ["stability_fraction", "erosion_onset", "full_erosion", "erosion_recovery"],
+          "convergence": ["sf_vs_periods", "sf_vs_grid_n", "sf_vs_steps_per_period"]}
+
+
+def dataset_expectation(config: Mapping, p: Plan, path: str) -> dict:
+    """What a consumer expects of the basin-stage dataset ``path``
+    (``results/{basins,sf,maps,convergence}/<name>.nc`` or a chunk of an S_f sweep or
+    integrity chart): :func:`roll.checks.expectation` from the run arguments its
+    producing rule gets (the gathered chunks' when the stage is chunked)."""
+    from roll.checks import expectation  # noqa: PLC0415 - roll.io (xarray) only here
+
+    parts = Path(path).parts
+    folder, name = parts[1], Path(path).stem
+    b = config["basins"]
+    if folder == "basins":
+        return expectation("basin_sweep", basin_run(config, p, name), variables=NEEDED[folder])
+    if folder == "convergence":
+        return expectation("convergence", convergence_run(config, p, name),
+                           variables=NEEDED[folder])
+    sf = folder == "sf"
+    count = b["sf" if sf else "map"]["chunks"]
+    values = p.sf_a if sf else p.map_nu
+    run = (lambda n, v: sf_run(config, p, n, v)) if sf else (lambda n, v: map_run(config, p, n, v))
+    if "chunks" in parts:  # results/sf/chunks/<sweep>_c<i>.nc
+        stem, i = name.rsplit("_c", 1)
+        return expectation("basin_sweep_sf_chunk" if sf else "map_sweep_chunk",
+                           run(stem, chunk(values, int(i), count).tolist()),
+                           variables=NEEDED[folder])
+    if count == 1:
+        return expectation("basin_sweep_sf" if sf else "map_sweep", run(name, values.tolist()),
+                           variables=NEEDED[folder])
+    return expectation("gather_sf" if sf else "gather_map",
+                       chunks=[run(name, chunk(values, i, count).tolist()) for i in range(count)],
+                       gather={"dim": "a" if sf else "nu", "drop": SF_DROP if sf else []},
+                       variables=NEEDED[folder])
+
+
+def expectations(config: Mapping, p: Plan, paths) -> dict:
+    """``{path: dataset_expectation}`` of the basin-stage datasets ``paths`` (the
+    ``expect`` param of a rule reading them)."""
+    return {str(path): dataset_expectation(config, p, str(path)) for path in paths}
 
 
 def convergence_studies(data: Mapping) -> list[dict]:
@@ -364,10 +412,11 @@ def _threshold_cell(v):
     return v
 
 
-def write_thresholds(sf_paths, map_paths, out) -> None:
+def write_thresholds(sf_paths, map_paths, out, expect: Mapping | None = None) -> None:
     """results/tables/basin_thresholds.csv from the S_f sweeps and integrity charts
-    (written atomically; empty cells where the a-grid does not reach a threshold)."""
+    (each checked against ``expect[path]``, see :func:`by_name`; written atomically;
+    empty cells where the a-grid does not reach a threshold)."""
     from roll.io import write_csv  # noqa: PLC0415
 
-    write_csv(out, thresholds_rows(by_name(sf_paths), by_name(map_paths)), THRESHOLD_COLUMNS,
-              _threshold_cell)
+    write_csv(out, thresholds_rows(by_name(sf_paths, expect), by_name(map_paths, expect)),
+              THRESHOLD_COLUMNS, _threshold_cell)

@@ -306,8 +306,8 @@ def steady_state(ds, transient: int):
             # capsized during the transient: the whole (finite) record is what there is
             return ds.assign_attrs(transient=done, capsized_before_transient=1)
     out = ds.sel(period=slice(transient, None))
-    if "time" in ds.dims:
-        out = out.isel(time=slice((transient - done) * int(ds.attrs["steps_per_period"]), None))
+    if "tau" in ds.dims:
+        out = out.isel(tau=slice((transient - done) * int(ds.attrs["steps_per_period"]), None))
     if "impact" in ds.dims:
         tau0 = transient * 2.0 * math.pi / float(ds.attrs["nu"])
         out = out.isel(impact=np.flatnonzero(np.asarray(ds["impact_time"].values) >= tau0))
@@ -484,3 +484,30 @@ def run_note(entry: Mapping, physics: Mapping, numerics: Mapping) -> str:
     if entry["kind"] == "overlay":
         text += "; series: " + ", ".join(s.get("label") or s["model"] for s in entry["series"])
     return text + "."
+
+
+#: Variables a response figure needs of a simulation, and a table of a search.
+SIM_NEEDED = ["q_strobe", "dq_strobe", "q", "impact_time", "status"]
+SEARCH_NEEDED = ["regime", "period", "impacts_per_cycle"]
+
+
+def expectations(p: Plan, paths) -> dict:
+    """``{path: expectation}`` (:func:`roll.checks.expectation`) of the response-stage
+    datasets ``paths`` (``results/sims/<case>.nc``, ``results/search/<name>.nc``) from
+    the arguments their producing rules get: the ``expect`` param of their readers."""
+    from roll.checks import expectation, expected_attrs  # noqa: PLC0415 - xarray only here
+
+    out = {}
+    for path in map(str, paths):
+        name = path.rsplit("/", 1)[-1].removesuffix(".nc")
+        if "/search/" in path:
+            case = p.searches[name]
+            out[path] = expectation("panel_search", case, variables=SEARCH_NEEDED)
+        elif name in p.search_cases:  # its record starts after settling: no periods attr check
+            case = p.search_cases[name]
+            attrs = {k: v for k, v in expected_attrs(case).items()
+                     if k in ("model", "nu", "e", "qi", "a")}
+            out[path] = expectation("simulate_searched", case, variables=SIM_NEEDED, attrs=attrs)
+        else:
+            out[path] = expectation("simulate", p.cases[name], variables=SIM_NEEDED)
+    return out

@@ -58,12 +58,12 @@ def inputs_of(claims) -> list[str]:
 # compute functions: (args, files, results so far) -> value (float, bool or str)
 # --------------------------------------------------------------------------- #
 def _ds(args, files):
-    from roll.io import read_netcdf
+    from roll.checks import read_input  # one line for a corrupt or foreign dataset
 
     path = args["dataset"]
     if path not in files or not Path(files[path]).is_file():
         raise FileNotFoundError(path)
-    return read_netcdf(files[path])
+    return read_input(files[path])
 
 
 def _grazing_energy(args, files, done):
