@@ -14,7 +14,6 @@ import sys
 from pathlib import Path
 
 from snakemake.exceptions import WorkflowError
-from snakemake.utils import validate
 
 REPO = Path(workflow.basedir)
 SRC = REPO / "src"
@@ -36,16 +35,6 @@ from roll.pipeline import common as C  # noqa: E402
 # Config validation: schema (types, ranges, unknown keys, defaults), then the
 # cross-field checks of the library, so a bad value fails before any job.
 # --------------------------------------------------------------------------- #
-def _config_error(err):
-    """The schema error inside snakemake's WorkflowError as one line naming the key."""
-    cause = err.__context__  # snakemake raises its WorkflowError while handling it
-    if not hasattr(cause, "absolute_path"):
-        return err
-    key = "".join(f"[{p}]" if isinstance(p, int) else f".{p}" for p in cause.absolute_path)
-    key = key.lstrip(".") or "(top level)"
-    return WorkflowError(f"Invalid config: {key}: {cause.message}")
-
-
 def check_config(check, *args):
     """Run a cross-field ``check`` of the library (a stage's ``check(config)``); its
     ParameterError, which names the config key, becomes "Invalid config: ..."."""
@@ -75,10 +64,12 @@ def caption_text(name, note=""):
     return f"{text}\n\n{note}" if note else text
 
 
-try:
-    validate(config, "../schemas/config.schema.yaml")
-except WorkflowError as err:
-    raise _config_error(err) from None
+# Every config file Snakemake read (the Snakefile's and --configfile's), strictly:
+# Snakemake keeps the last of two equal keys silently.  Then the schema, with
+# integer keys refusing 21.0 and the min <= max pairs checked.  (A YAML syntax
+# error in a --configfile stops Snakemake itself before this file runs.)
+check_config(C.check_config_files, [*workflow.configfiles, *workflow.overwrite_configfiles])
+check_config(C.validate_config, config, REPO / "workflow" / "schemas" / "config.schema.yaml")
 check_config(C.check_globals, config["physics"], config["numerics"])
 
 FIGURES = config["figures"]

@@ -7,9 +7,12 @@ description: >
   angle q = phi / phi_c, time tau = omega_n t). Ranges mirror those enforced by
   roll.params.RollParams / Numerics; cross-field rules (qi > -q_capsize,
   transient < periods, 0 <= z0 < q_capsize - qi, ...) are checked right after this
-  schema by roll.pipeline.figures.check_globals / check_figure. Every optional key has a
-  default; required keys (figures, and per figure kind, thesis, nu, panels, a,
-  orbits, H) have none, so forgetting one is an error rather than a silent guess.
+  schema by roll.pipeline.common.check_globals and each stage's check. Every optional
+  key has a default; required keys (figures, and per figure kind, thesis, nu, panels,
+  a, orbits, H) have none, so forgetting one is an error rather than a silent guess.
+  Validated by roll.pipeline.common.validate_config, which adds to draft 2020-12: an
+  integer refuses an integer-valued float (21.0), orderedKeys [[lo, hi], ...] asks a
+  mapping for lo <= hi, and ordered: true asks a list for increasing values.
 type: object
 additionalProperties: false
 required: [figures]
@@ -106,6 +109,7 @@ properties:
         type: object
         additionalProperties: false
         default: {}
+        orderedKeys: [[a_min, a_max]]
         properties:
           n: {description: "Grid points per axis.", type: integer, minimum: 3, maximum: 4001, default: 51}
           periods: {description: "Forcing periods per trajectory.", type: integer, minimum: 1, maximum: 100000, default: 100}
@@ -118,6 +122,7 @@ properties:
         type: object
         additionalProperties: false
         default: {}
+        orderedKeys: [[nu_min, nu_max], [a_min, a_max]]
         properties:
           n: {description: "Grid points per axis.", type: integer, minimum: 3, maximum: 4001, default: 21}
           periods: {description: "Forcing periods per trajectory.", type: integer, minimum: 1, maximum: 100000, default: 100}
@@ -211,7 +216,7 @@ properties:
         default: {}
         properties:
           motor_speed: {description: "Wave-maker motor speed N_m (rad/s) of the calibration (thesis 2.4).", type: number, exclusiveMinimum: 0, maximum: 100, default: 2.4}
-          span_deg: {description: "Reported free-response range [min, max] (deg); its span max - min is matched.", type: array, items: {type: number, minimum: -180, maximum: 180}, minItems: 2, maxItems: 2, default: [-54.0, 58.0]}
+          span_deg: {description: "Reported free-response range [min, max] (deg); its span max - min is matched.", type: array, items: {type: number, minimum: -180, maximum: 180}, minItems: 2, maxItems: 2, ordered: true, default: [-54.0, 58.0]}
           eta_max: {description: "Largest wave amplitude scanned (m).", type: number, exclusiveMinimum: 0, maximum: 100, default: 2.0}
           n_scan: {description: "Amplitudes scanned in (0, eta_max] before Brent refines the bracket.", type: integer, minimum: 2, maximum: 10000, default: 24}
           periods: {description: "Principal wave periods per calibration run.", type: integer, minimum: 2, maximum: 1000000, default: 80}
@@ -263,7 +268,7 @@ properties:
         default: {}
         properties:
           dt_s: {description: "Sampling interval (s) the records are resampled at (scales are in samples).", type: number, exclusiveMinimum: 0, maximum: 10, default: 0.02}
-          scales: {description: "First and last integer scale.", type: array, items: {type: integer, minimum: 1, maximum: 4096}, minItems: 2, maxItems: 2, default: [1, 128]}
+          scales: {description: "First and last integer scale.", type: array, items: {type: integer, minimum: 1, maximum: 4096}, minItems: 2, maxItems: 2, ordered: true, default: [1, 128]}
       figures:
         description: >
           Chapter-5 figures, keyed by figure id (fig5_13 = thesis Fig. 5.13); every id needs a
@@ -382,6 +387,7 @@ properties:
         type: object
         additionalProperties: false
         default: {}
+        orderedKeys: [[nu_min, nu_max]]
         properties:
           qi:
             description: Barrier angles q_i, each in (-1, 0) (one surface figure per value).
@@ -422,6 +428,7 @@ properties:
               type: array
               minItems: 2
               maxItems: 2
+              ordered: true
               items: {type: number, exclusiveMinimum: 0, maximum: 1}
             default: {wide: [0.9, 1.0], narrow: [0.99, 1.0]}
           n_e:
@@ -761,6 +768,7 @@ $defs:
     items: {type: number, minimum: -10, maximum: 10}
     minItems: 2
     maxItems: 2
+    ordered: true
     default: [-1.4, 1.4]
 
   figure:
@@ -875,6 +883,7 @@ $defs:
         items: {type: number, minimum: 0}
         minItems: 2
         maxItems: 2
+        ordered: true
         default: null
       series:
         description: Models overlaid on every panel of an overlay figure, the first is the reference of the deviations printed.
@@ -1144,6 +1153,7 @@ $defs:
     description: One bifurcation diagram - a sweep of a (nu fixed) or of nu (a fixed).
     type: object
     additionalProperties: false
+    orderedKeys: [[start, stop]]
     required: [thesis, sweep, start, stop, step]
     properties:
       thesis: {$ref: "#/$defs/thesis"}
