@@ -4,19 +4,17 @@ The kind is read off the dataset: a trajectory (``q_strobe``) gets the time
 history / spectrum / phase portrait / Poincare row, a bifurcation sweep
 (``sweep_parameter``) its diagram, an integrity chart (S_f over ``nu`` and ``a``)
 the boundaries and the map, a basin dataset (``basin``) one panel per amplitude
-(at most :data:`MAX_PANELS`), an S_f sweep its curve.
+(at most :data:`roll.plots.dataset.MAX_PANELS`), an S_f sweep its curve
+(drawn by :func:`roll.plots.dataset.plot_dataset`).
 """
 from __future__ import annotations
 
 from pathlib import Path
 
-import numpy as np
-
 from roll.cli import common as c
+from roll.plots.dataset import KINDS, dataset_kind, plot_dataset
 
 HELP = "draw the standard figure of a dataset roll wrote (PNG)"
-KINDS = ("trajectory", "bifurcation", "chart", "basin", "sf")
-MAX_PANELS = 12
 
 
 def add_parser(sub) -> None:
@@ -25,64 +23,6 @@ def add_parser(sub) -> None:
     p.add_argument("file", metavar="FILE.nc", help="a dataset written by roll or the workflow")
     p.add_argument("--out", default=None, help="output PNG (default FILE.png beside the input)")
     p.add_argument("--quiet", action="store_true", help="print nothing but errors")
-
-
-def kind_of(ds) -> str | None:
-    """The figure kind of a dataset (one of :data:`KINDS`), None if none fits."""
-    if "q_strobe" in ds and "tau" in ds.variables:
-        return "trajectory"
-    if "sweep_parameter" in ds.attrs and "regime" in ds:
-        return "bifurcation"
-    if "stability_fraction" in ds and set(ds.stability_fraction.dims) == {"nu", "a"}:
-        return "chart"
-    if "basin" in ds and {"z0", "dz0"} <= set(ds.basin.dims):
-        return "basin"
-    if "stability_fraction" in ds and ds.stability_fraction.dims == ("a",):
-        return "sf"
-    return None
-
-
-def _label(ds) -> str:
-    at = ds.attrs
-    text = f"{at.get('model', '?')}"
-    if at.get("model") != "elastic" and "e" in at:
-        text += f", e = {float(at['e']):g}"
-    return text
-
-
-def draw(ds, kind: str, out: Path, caption: str) -> Path:
-    """Draw ``ds`` as figure ``kind`` to ``out`` with the roll.plots functions."""
-    at = ds.attrs
-    if kind == "trajectory":
-        from roll.plots.response import combined_panels  # noqa: PLC0415
-
-        label = f"{_label(ds)}, nu = {float(at['nu']):g}, a = {float(at['a']):g}"
-        return combined_panels([ds], [label], out, "roll plot", caption)
-    if kind == "bifurcation":
-        from roll.plots.bifurcation import bifurcation_figure  # noqa: PLC0415
-
-        return bifurcation_figure(ds, out, "roll plot", caption)
-    from roll.plots import basins as bp  # noqa: PLC0415
-
-    if kind == "chart":
-        model = dict(label=_label(ds), nu=ds.nu.values, onset=ds.erosion_onset.values,
-                     full=ds.full_erosion.values, a=ds.a.values, sf=ds.stability_fraction.values)
-        return bp.boundary_figure([model], out, "roll plot", caption)
-    if kind == "sf":
-        curve = dict(a=ds.a.values, sf=ds.stability_fraction.values,
-                     se=ds.stability_fraction_stderr.values, label=_label(ds))
-        return bp.sf_panels([dict(title=f"nu = {float(at['nu']):g}", curves=[curve])], out,
-                            "roll plot", caption)
-    sweep = "a" in ds.basin.dims
-    amps = ds.a.values if sweep else np.array([float(at["a"])])
-    pick = np.unique(np.linspace(0, len(amps) - 1, min(len(amps), MAX_PANELS)).round().astype(int))
-    panels = []
-    for i in pick:
-        one = ds.isel(a=int(i)) if sweep else ds
-        panels.append(dict(basin=one.basin.values, z0=ds.z0.values, dz0=ds.dz0.values,
-                           title=f"a = {float(amps[i]):g}", qi=float(at["qi"]), c3=float(at["c3"]),
-                           c5=float(at["c5"]), sf=float(one.stability_fraction)))
-    return bp.basin_panels(panels, out, "roll plot", caption, ncols=min(2, len(panels)))
 
 
 def run(args, ui: c.Reporter):
@@ -98,13 +38,13 @@ def run(args, ui: c.Reporter):
     except Exception as exc:  # noqa: BLE001 - any reader failure is a bad input file
         raise c.CliError("FILE.nc", f"{args.file} is not a readable NetCDF file "
                          f"({type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''})") from None
-    kind = kind_of(ds)
+    kind = dataset_kind(ds)
     if kind is None:
         raise c.CliError("FILE.nc", f"{args.file} is none of the kinds roll plot draws "
                          f"({', '.join(KINDS)})")
     caption = f"{ds.attrs.get('title', kind)} ({src.name})"
     try:
-        draw(ds, kind, out, caption)
+        plot_dataset(ds, out, caption, kind)
     except (KeyError, AttributeError, ValueError, IndexError) as exc:
         raise c.CliError("FILE.nc", f"{args.file} looks like a {kind} dataset but lacks what "
                          f"its figure needs ({type(exc).__name__}: {exc})") from None
