@@ -68,7 +68,7 @@ def expected_attrs(inputs: Mapping) -> dict:
 
 def expectation(rule: str, inputs: Mapping | None = None, chunks: Sequence[Mapping] | None = None,
                 gather: Mapping | None = None, variables: Sequence[str] = (),
-                attrs: Mapping | None = None) -> dict:
+                attrs: Mapping | None = None, unknown: Sequence[str] = ()) -> dict:
     """What a consumer expects of one input dataset, as a plain dict (a rule param).
 
     Parameters
@@ -85,6 +85,11 @@ def expectation(rule: str, inputs: Mapping | None = None, chunks: Sequence[Mappi
     attrs
         Attributes to compare (default: :func:`expected_attrs` of ``inputs`` or of the
         first chunk).
+    unknown
+        Top-level keys of ``inputs`` whose values the consumer cannot know (computed
+        by an upstream job, e.g. the calibrated wave amplitude ``eta``): the hash is
+        then not compared; every other run argument of the file's ``inputs_json`` is,
+        one by one.
     """
     if chunks is not None:
         hashed = {"chunks": [input_hash(c) for c in chunks], "dim": gather["dim"],
@@ -95,7 +100,11 @@ def expectation(rule: str, inputs: Mapping | None = None, chunks: Sequence[Mappi
     if attrs is None:
         attrs = expected_attrs(first) if first else {}
     out = {"rule": rule, "attrs": dict(attrs), "variables": list(variables)}
-    if hashed is not None:
+    if unknown and chunks is None and inputs is not None:
+        known = {k: v for k, v in inputs.items() if k not in unknown}
+        out["inputs"] = json.loads(json.dumps(known, default=str))
+        out["unknown"] = list(unknown)
+    elif hashed is not None:
         out["input_hash"] = input_hash(hashed)
         out["inputs"] = json.loads(json.dumps(hashed, default=str)) if chunks is None else None
     return out
@@ -140,18 +149,23 @@ def _input_diff(found_json: str, expected: Mapping | None) -> str:
         return ""
     want = _flat(expected)
     keys = sorted(set(found) | set(want))
-    diffs = []
-    for k in keys:
+    diffs, kind = [], False
+    for k in sorted(keys, key=lambda k: (k not in found or k not in want, k)):  # values first
         if k not in found:
-            diffs.append(f"{k} missing (a dataset of another kind?)")
+            diffs.append(f"{k} missing")
         elif k not in want:
-            diffs.append(f"{k} = {_short(found[k])} not expected (a dataset of another kind?)")
+            diffs.append(f"{k} = {_short(found[k])} not expected")
         elif found[k] != want[k]:
             diffs.append(f"{k} = {_short(found[k])}, the rule expects {_short(want[k])}")
+            continue
+        else:
+            continue
+        kind = True
     if not diffs:
         return ""
     more = f" (and {len(diffs) - 3} more)" if len(diffs) > 3 else ""
-    return ": " + "; ".join(diffs[:3]) + more
+    return (": " + "; ".join(diffs[:3]) + more
+            + (" (a dataset of another kind?)" if kind else ""))
 
 
 def check_dataset(ds: xr.Dataset, path: str | os.PathLike, expect: Mapping | None = None) -> None:
@@ -167,6 +181,8 @@ def check_dataset(ds: xr.Dataset, path: str | os.PathLike, expect: Mapping | Non
         if name in ds.attrs and not _same(ds.attrs[name], want):
             raise DatasetError(f"{path}: {name} is {_short(_plain(ds.attrs[name]))}, the rule "
                                f"expects {_short(want)} (a dataset of another case); {fix}")
+    if expect.get("unknown"):
+        _check_known_inputs(ds, path, expect, fix)
     want_hash = expect.get("input_hash")
     if want_hash and ds.attrs["input_hash"] != want_hash:
         diff = _input_diff(ds.attrs.get("inputs_json", ""), expect.get("inputs"))
@@ -177,6 +193,22 @@ def check_dataset(ds: xr.Dataset, path: str | os.PathLike, expect: Mapping | Non
     if missing:
         raise DatasetError(f"{path}: no variable {', '.join(missing)} (a dataset of another "
                            f"kind, or an old one); {fix}")
+
+
+def _check_known_inputs(ds: xr.Dataset, path, expect: Mapping, fix: str) -> None:
+    """The run arguments of ``ds`` (its ``inputs_json``), all but ``expect["unknown"]``,
+    against ``expect["inputs"]``."""
+    try:
+        found = json.loads(ds.attrs.get("inputs_json", ""))
+    except (TypeError, ValueError):
+        found = None
+    if not isinstance(found, dict):
+        raise DatasetError(f"{path}: no readable inputs_json attribute (not written by "
+                           f"roll.io.write_netcdf?); {fix}")
+    found = {k: v for k, v in found.items() if k not in expect["unknown"]}
+    diff = _input_diff(json.dumps(found), expect["inputs"])
+    if diff:
+        raise DatasetError(f"{path}: made from other inputs than the rule's{diff}; {fix}")
 
 
 def _plain(value: Any) -> Any:

@@ -59,6 +59,7 @@ rule bifurcation_figure:
         ),
     params:
         thesis=lambda wildcards: DIAGRAMS[wildcards.fig]["thesis"],
+        expect=lambda w, input: BIFP.expectations(config, [input.sweep]),
         caption=lambda w: caption_text(w.fig, BIFP.run_note(
             DIAGRAMS[w.fig], BIF, config["physics"], config["numerics"])),
     log:
@@ -105,6 +106,8 @@ rule regime_table:
         lib=lib_deps("workflow/scripts/regime_table.py"),
     output:
         report("results/tables/regimes.csv", caption="../report/regimes.rst", category="Tables"),
+    params:
+        expect=lambda w, input: BIFP.expectations(config, [input.claims]),
     log:
         "results/logs/bifurcation/regime_table.log",
     threads: 1

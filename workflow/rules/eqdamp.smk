@@ -119,6 +119,8 @@ rule eqdamp_table:
     output:
         report("results/tables/eqdamp_quoted_errors.csv",
                caption="../report/eqdamp_table.rst", category="Chapter 4"),
+    params:
+        expect=lambda w, input: EQ.expectations(config, [input.sensitivity]),
     log:
         "results/logs/eqdamp/table.log",
     benchmark:
@@ -144,6 +146,7 @@ rule eqdamp_figure:
             w.fig, EQ.run_note(EQDAMP, w.fig, config["numerics"])),
         window_periods=lambda wildcards: EQDAMP["window_periods"],
         ranges=lambda wildcards: list(EQDAMP["surfaces"]["e_ranges"]),
+        expect=lambda w, input: EQ.expectations(config, input.data),
     log:
         "results/logs/figures/{fig}.log",
     benchmark:

@@ -78,6 +78,7 @@ rule experiment_response:
         excitation=config_part("experiment", "excitation"),
         simulation=config_part("experiment", "simulation"),
         barriers=config_part("experiment", "barriers_deg", []),
+        expect=lambda w, input: EXP.expectations(config, [input.calibration]),
     log:
         "results/logs/experiment/response_N{motor}_{law}.log",
     benchmark:
@@ -100,6 +101,8 @@ rule experiment_predictions:
     output:
         report("results/tables/experiment_predictions.csv",
                caption="../report/experiment_predictions.rst", category="Chapter 5"),
+    params:
+        expect=lambda w, input: EXP.expectations(config, input.responses),
     log:
         "results/logs/experiment/predictions.log",
     benchmark:
@@ -124,6 +127,7 @@ rule experiment_sensitivity:
         simulation=config_part("experiment", "simulation"),
         sensitivity=config_part("experiment", "sensitivity"),
         barriers=config_part("experiment", "barriers_deg", []),
+        expect=lambda w, input: EXP.expectations(config, [input.calibration]),
     log:
         "results/logs/experiment/sensitivity.log",
     benchmark:
@@ -143,6 +147,8 @@ rule experiment_sensitivity_table:
     output:
         report("results/tables/experiment_sensitivity.csv",
                caption="../report/experiment_sensitivity.rst", category="Chapter 5"),
+    params:
+        expect=lambda w, input: EXP.expectations(config, [input.sensitivity]),
     log:
         "results/logs/experiment/sensitivity_table.log",
     benchmark:
@@ -186,6 +192,8 @@ rule experiment_figure:
         figure=lambda wildcards: EXPERIMENT["figures"][wildcards.fig],
         settings=lambda wildcards: {k: EXPERIMENT[k] for k in ("model", "morlet")},
         caption=lambda wildcards: caption_text(wildcards.fig, EXP.run_note(EXPERIMENT)),
+        expect=lambda w, input: EXP.expectations(
+            config, [*input.responses, *input.sensitivity, *input.free_decay]),
     log:
         "results/logs/figures/{fig}.log",
     benchmark:

@@ -26,6 +26,12 @@ rule claims:
         registry=CLAIMS_REGISTRY,
         data=CLAIM_INPUTS,
         lib=lib_deps("workflow/scripts/claims.py"),
+    params:
+        expect=lambda w, input: {
+            **BF.expectations(config, BASIN_PLAN, [p for p in input.data if p.endswith(".nc")
+                                                   and p.split("/")[1] in BF.NEEDED]),
+            **BIFP.expectations(config, input.data), **EQ.expectations(config, input.data),
+            **EXP.expectations(config, input.data)},
     output:
         csv="results/report/claims.csv",
         md=report("results/report/claims.md", caption="../report/claims.rst", category="Claims"),

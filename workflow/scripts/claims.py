@@ -8,6 +8,7 @@ from roll.replication import claims  # noqa: E402
 
 one_line_errors()
 sm = snakemake  # noqa: F821
-rows = claims.evaluate(claims.load_registry(sm.input.registry), {p: p for p in sm.input.data})
+rows = claims.evaluate(claims.load_registry(sm.input.registry), {p: p for p in sm.input.data},
+                      expect=sm.params.expect)
 claims.write_reports(rows, sm.output.csv, sm.output.md)
 print({s: sum(r["status"] == s for r in rows) for s in claims.STATUSES})

@@ -10,6 +10,6 @@ from roll.pipeline.eqdamp import figure_call  # noqa: E402
 
 one_line_errors()
 sm, fig = snakemake, snakemake.params.figure  # noqa: F821
-args, kw = figure_call(fig, [read_input(p) for p in sm.input.data], sm.params.window_periods,
+args, kw = figure_call(fig, [read_input(p, sm.params.expect[p]) for p in sm.input.data], sm.params.window_periods,
                      sm.params.ranges)
 plots.FIGURES[fig["kind"]](*args, sm.output[0], fig["thesis"], plain_caption(sm.params.caption), **kw)

@@ -9,6 +9,6 @@ from roll.plots.experiment import draw_figure  # noqa: E402
 
 one_line_errors()
 sm = snakemake  # noqa: F821
-data = {k: [read_input(f) for f in sm.input[k]] for k in ("responses", "sensitivity", "free_decay")}
+data = {k: [read_input(f, sm.params.expect[f]) for f in sm.input[k]] for k in ("responses", "sensitivity", "free_decay")}
 draw_figure(sm.params.figure, data, sm.params.settings, sm.output[0],
             plain_caption(sm.params.caption))

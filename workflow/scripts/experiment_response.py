@@ -9,8 +9,8 @@ from roll.experiment.study import predict_responses  # noqa: E402
 
 one_line_errors()
 sm, p = snakemake, snakemake.params  # noqa: F821
-eta = float(read_input(sm.input.calibration)["eta"])
+eta = float(read_input(sm.input.calibration, p.expect[sm.input.calibration])["eta"])
 ds = predict_responses(p.model, p.excitation, float(sm.wildcards.motor), eta, p.barriers,
                        sm.wildcards.law, **p.simulation)
 print(ds[["phi_max", "phi_min", "reduction", "n_impacts", "status"]].to_dataframe())
-write_netcdf(ds, sm.output[0], inputs={**dict(p.items()), "eta": eta, **dict(sm.wildcards)})
+write_netcdf(ds, sm.output[0], inputs={**{k: v for k, v in p.items() if k != "expect"}, "eta": eta, **dict(sm.wildcards)})

@@ -9,8 +9,8 @@ from roll.experiment.study import excitation_sensitivity  # noqa: E402
 
 one_line_errors()
 sm, p = snakemake, snakemake.params  # noqa: F821
-eta = float(read_input(sm.input.calibration)["eta"])
+eta = float(read_input(sm.input.calibration, p.expect[sm.input.calibration])["eta"])
 sim = {k: v for k, v in p.simulation.items() if k != "max_events"}
 ds = excitation_sensitivity(p.model, p.excitation, eta=eta, barriers_deg=p.barriers,
                             **p.sensitivity, **sim)
-write_netcdf(ds, sm.output[0], inputs={**dict(p.items()), "eta": eta})
+write_netcdf(ds, sm.output[0], inputs={**{k: v for k, v in p.items() if k != "expect"}, "eta": eta})

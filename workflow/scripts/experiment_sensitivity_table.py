@@ -8,6 +8,7 @@ from roll.io import write_frame  # noqa: E402
 from roll.experiment.tables import sensitivity_table  # noqa: E402
 
 one_line_errors()
-table = sensitivity_table(read_input(snakemake.input.sensitivity))  # noqa: F821
+table = sensitivity_table(read_input(snakemake.input.sensitivity,  # noqa: F821
+                                              snakemake.params.expect[snakemake.input.sensitivity]))  # noqa: F821
 print(table.to_string())
 write_frame(snakemake.output[0], table, float_format="%.6g")  # noqa: F821

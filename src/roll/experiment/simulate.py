@@ -1,6 +1,14 @@
 """Runs of the chapter-5 model: :func:`simulate` (parameters and wave in, one
 :class:`ExperimentRun` out, through :func:`roll.experiment.kernel.integrate`) and
 :func:`run_dataset` (the run as a CF dataset in degrees and seconds).
+
+The step guard (as :meth:`roll.params.Numerics.refinement` for eq. 3.3): the RK4 step
+is bounded by the natural time scale 2 pi / rho of eq. 5.12 (:func:`spectral_radius`)
+as well as by the wave period, h <= 2 pi / (GUARD_STEPS_PER_NATURAL_PERIOD rho).  Where
+T / N exceeds it, the grid is refined by the least integer factor m that meets it
+and every m-th point is kept, so the output grid is unchanged; m = 1 (every
+configured run: omega_n = 4.2 rad/s at motor speeds 2.2-2.8) leaves the run bit for
+bit as it was.
 """
 from __future__ import annotations
 
@@ -15,9 +23,12 @@ from roll.experiment.kernel import (
 )
 from roll.experiment.model import ExperimentParams, WaveExcitation
 from roll.integrate.kernel import STATUS_CAPSIZED, STATUS_MEANINGS
-from roll.params import ParameterError, check_range
+from roll.params import GUARD_STEPS_PER_NATURAL_PERIOD, ParameterError, check_range
 
-__all__ = ["ExperimentRun", "simulate", "run_dataset"]
+__all__ = ["ExperimentRun", "simulate", "run_dataset", "spectral_radius", "refinement"]
+
+#: The most RK4 steps one run may take (the dense record holds each of them).
+MAX_STEPS = 50_000_000
 
 
 @dataclass
@@ -39,6 +50,7 @@ class ExperimentRun:
     n_impacts: int = 0
     n_sticks: int = 0
     inputs: dict = field(default_factory=dict)
+    steps_per_period_effective: int = 0  # RK4 steps per wave period taken (m N, the guard)
 
     @property
     def t(self) -> np.ndarray:
@@ -51,13 +63,46 @@ class ExperimentRun:
         return self.status == STATUS_CAPSIZED
 
 
+def spectral_radius(params: ExperimentParams) -> float:
+    """The largest |lambda| (rad/s) of eq. 5.12 linearised at rest: the roots of
+    lambda^2 + 2 zeta omega_n lambda + k = 0, k the largest restoring stiffness
+    dGamma/dphi = omega_n^2 + 3 C3 phi^2 + 5 C5 phi^4 over the reachable angles
+    (barrier or -phi_capsize to phi_capsize; at least omega_n^2).  Under-damped it
+    is sqrt k, over-damped the damping root.  Dry friction and the quadratic damping
+    are zero at rest and not counted (as :func:`roll.params.spectral_radius`)."""
+    cap = math.radians(params.phi_capsize_deg)
+    lo = params.phi_i if params.phi_i is not None else -cap
+    s_max = max(lo * lo, cap * cap)
+    cands = [0.0, s_max]
+    if params.c5 != 0.0:
+        s_v = -3.0 * params.c3 / (10.0 * params.c5)
+        if 0.0 < s_v < s_max:
+            cands.append(s_v)
+    w2 = params.omega_n ** 2
+    k = max(w2, max(w2 + 3.0 * params.c3 * s + 5.0 * params.c5 * s * s for s in cands))
+    damping = 2.0 * params.zeta * params.omega_n
+    disc = damping * damping - 4.0 * k
+    return math.sqrt(k) if disc <= 0.0 else 0.5 * (damping + math.sqrt(disc))
+
+
+def refinement(params: ExperimentParams, wave: WaveExcitation, steps_per_period: int) -> int:
+    """The guard's factor m >= 1: the least integer with h = T / (m N) <=
+    2 pi / (GUARD_STEPS_PER_NATURAL_PERIOD rho), T the principal wave period; 1
+    where T / N already meets the bound."""
+    n_min = GUARD_STEPS_PER_NATURAL_PERIOD * spectral_radius(params) * wave.period / (2 * math.pi)
+    return max(1, math.ceil(n_min / steps_per_period * (1.0 - 1e-12)))
+
+
 def simulate(params: ExperimentParams, wave: WaveExcitation, periods: int,
              steps_per_period: int = 128, phi0_deg: float = 0.0, dphi0_deg: float = 0.0,
              max_events: int = 256, max_log: int = 200_000) -> ExperimentRun:
     """Integrate ``periods`` principal wave periods 2 pi / Omega_1 from (phi0, phi0').
 
+    The output grid is h = T / ``steps_per_period``; the RK4 step is h / m with the
+    step guard's m (:func:`refinement`), recorded as ``steps_per_period_effective``.
     Raises :class:`ParameterError` (naming the key) for bad input, including an
-    initial angle outside (barrier, capsize)."""
+    initial angle outside (barrier, capsize), or a run the guard would make longer
+    than ``MAX_STEPS`` steps."""
     periods = check_range("periods", periods, 1, 10_000_000, integer=True)
     steps_per_period = check_range("steps_per_period", steps_per_period, 8, 65536, integer=True)
     max_events = check_range("max_events", max_events, 4, 100_000, integer=True)
@@ -68,22 +113,32 @@ def simulate(params: ExperimentParams, wave: WaveExcitation, periods: int,
     if n_steps > 50_000_000:
         raise ParameterError(f"periods x steps_per_period = {n_steps} is out of range: "
                              "allowed [8, 50000000]", key="periods")
+    m = refinement(params, wave, steps_per_period)
+    if n_steps * m > MAX_STEPS:
+        raise ParameterError(
+            f"steps_per_period = {steps_per_period} is out of range for the step guard: the "
+            f"wave period {wave.period:.4g} s needs {m * steps_per_period} RK4 steps (natural "
+            f"time scale {2 * math.pi / spectral_radius(params):.4g} s / "
+            f"{GUARD_STEPS_PER_NATURAL_PERIOD}), {n_steps * m} in all (at most {MAX_STEPS}); "
+            f"allowed periods x steps_per_period <= {MAX_STEPS // m}", key="steps_per_period")
     h = wave.period / steps_per_period
     p = params.kernel_params()
     p[P_RAMP] = wave.ramp_periods * wave.period
     comps = wave.table(params.omega_n)
-    dense = np.empty((n_steps + 1, 3))
+    dense = np.empty((n_steps * m + 1, 3))
     imp = np.full((max_log, 4), np.nan)
     stk = np.full((max_log, 4), np.nan)
     status, t_end, n_imp, n_stk, n_ev, st = integrate(
-        p, comps, math.radians(phi0_deg), math.radians(dphi0_deg), n_steps, h, dense, imp,
-        stk, max_events)
+        p, comps, math.radians(phi0_deg), math.radians(dphi0_deg), n_steps * m,
+        h if m == 1 else wave.period / (m * steps_per_period), dense, imp, stk, max_events)
+    if m > 1:
+        dense = dense[::m]
     return ExperimentRun(
         params=params, wave=wave, h=h, status=int(status), t_end=float(t_end),
         n_events=int(n_ev), stuck_time=float(st), phi=dense[:, 0].copy(),
         dphi=dense[:, 1].copy(), stuck=dense[:, 2].copy(),
         impacts=imp[:min(n_imp, max_log)].copy(), sticks=stk[:min(n_stk, max_log)].copy(),
-        n_impacts=int(n_imp), n_sticks=int(n_stk),
+        n_impacts=int(n_imp), n_sticks=int(n_stk), steps_per_period_effective=m * steps_per_period,
         inputs={"params": params.__dict__, "wave": wave.__dict__, "periods": periods,
                 "steps_per_period": steps_per_period, "phi0_deg": phi0_deg,
                 "dphi0_deg": dphi0_deg, "max_events": max_events})
@@ -133,6 +188,7 @@ def run_dataset(run: ExperimentRun, t_min: float = 0.0) -> xr.Dataset:
             "status": STATUS_MEANINGS[run.status], "t_end": run.t_end,
             "n_impacts": run.n_impacts, "n_sticks": run.n_sticks, "n_events": run.n_events,
             "stuck_time": run.stuck_time, "dt": run.h,
+            "steps_per_period_effective": run.steps_per_period_effective,
         },
     )
     return ds

@@ -261,6 +261,7 @@ def predict_responses(model: Mapping, excitation: Mapping, motor_speed: float, e
                "motor_speed": motor_speed, "wave_frequency": wave.omega, "eta": eta,
                "law": law, "periods": periods, "transient": transient,
                "steps_per_period": steps_per_period, "t_steady": t_min,
+               "steps_per_period_effective": max(r.steps_per_period_effective for r in runs),
                "moment_amplitude": float(wave.table(model_params(model).omega_n)[0, 0])},
     )
     return ds

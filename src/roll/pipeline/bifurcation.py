@@ -17,12 +17,19 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
+from pathlib import Path
 
 from roll.params import ParameterError, RollParams
 from roll.pipeline.common import numerics, roll_params
 
 __all__ = ["diagram_params", "sweep_values", "check", "check_block", "targets",
-           "sweep_params", "sweep_arguments", "claims_arguments", "run_note"]
+           "sweep_params", "sweep_arguments", "claims_arguments", "run_note",
+           "dataset_expectation", "expectations"]
+
+#: Variables a diagram (roll.plots.bifurcation) and the regime table read.
+SWEEP_NEEDED = ["regime", "q", "rollover_fraction", "lyapunov"]
+CLAIMS_FILE = "results/bifurcation/regime_claims.nc"
+CLAIMS_NEEDED = ["regime", "period", "lyapunov", "settle_periods"]
 
 
 def diagram_params(entry: Mapping, physics: Mapping) -> tuple[RollParams, str]:
@@ -139,3 +146,38 @@ def run_note(entry: Mapping, block: Mapping, physics: Mapping, numerics: Mapping
         f"for the Lyapunov exponent (chaotic above {_fmt(s.chaos_threshold)} per period), the 0-1 "
         f"test and the last {int(block['n_samples'])} stroboscopic samples shown."
     )
+
+
+def dataset_expectation(config: Mapping, path: str) -> dict:
+    """What a consumer expects of the bifurcation-stage dataset ``path``
+    (``results/bifurcation/<fig>.nc`` or the regime claims): the
+    :func:`roll.checks.expectation` of the run arguments its producing rule hashes
+    (``bifurcation_sweep``: the sweep params, physics and numerics; ``regime_claims``:
+    the table and classifier blocks, physics and numerics), with the diagram's model,
+    e, fixed parameter and swept parameter as attributes."""
+    from roll.checks import expectation, expected_attrs  # noqa: PLC0415 - xarray only here
+
+    block, physics, num = config["bifurcation"], config["physics"], config["numerics"]
+    if str(path) == CLAIMS_FILE:
+        inputs = {"table": dict(block["table"]), "classifier": dict(block["classifier"] or {}),
+                  **physics, **num}
+        return expectation("regime_claims", inputs, variables=CLAIMS_NEEDED)
+    fig = Path(path).stem
+    if fig not in block["diagrams"]:
+        raise ParameterError(f"{path}: no diagram {fig!r} in bifurcation.diagrams", "diagrams")
+    sweep = sweep_params(fig, block)
+    inputs = {**sweep, **physics, **num}
+    entry = sweep["entry"]
+    fixed = "nu" if entry["sweep"] == "a" else "a"
+    attrs = {**expected_attrs(inputs), "model": entry["model"], "e": entry["e"],
+             fixed: entry[fixed], "sweep_parameter": entry["sweep"],
+             "n_ic": block["n_ic"], "seed": block["seed"], "n_samples": block["n_samples"]}
+    return expectation("bifurcation_sweep", inputs, attrs=attrs, variables=SWEEP_NEEDED)
+
+
+def expectations(config: Mapping, paths) -> dict:
+    """``{path: dataset_expectation}`` of those of ``paths`` that this stage makes
+    (``results/bifurcation/*.nc``; others are left out): the ``expect`` param of a
+    rule reading them."""
+    return {str(p): dataset_expectation(config, str(p)) for p in paths
+            if str(p).startswith("results/bifurcation/") and str(p).endswith(".nc")}

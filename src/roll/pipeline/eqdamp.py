@@ -21,6 +21,8 @@ from roll.eqdamp.series import check_run, run_params, surface_grid
 from roll.params import Numerics, ParameterError, check_range
 
 __all__ = [
+    "dataset_expectation",
+    "expectations",
     "WINDOW_NAMES",
     "FIGURE_KINDS",
     "window_periods",
@@ -236,3 +238,45 @@ def run_note(cfg: Mapping, fig: str, numerics: Mapping) -> str:
     return (f"*Run:* {cfg['periods']} forcing periods, steady state after "
             f"{cfg['transient']}; n = {n} error samples per period, {steps_per_period} RK4 "
             "steps per period.")
+
+
+def dataset_expectation(config: Mapping, path: str) -> dict:
+    """What a consumer expects of the eqdamp-stage dataset ``path`` (a compare run
+    ``results/eqdamp/runs/<run>.nc``, a surface ``results/eqdamp/surface_<range>.nc`` or
+    ``results/eqdamp/sensitivity.nc``): the :func:`roll.checks.expectation` of the run
+    arguments its producing rule hashes (its study arguments, physics and numerics;
+    the attributes are the study's own, not the physics block's ``qi``)."""
+    from pathlib import Path  # noqa: PLC0415
+
+    from roll.checks import expectation, expected_attrs  # noqa: PLC0415 - xarray only here
+
+    def attrs(args):  # the run's own q_i, nu, a, e (the physics block's q_i is hashed over them)
+        return {**expected_attrs(args), "steps_per_period": config["numerics"]["steps_per_period"]}
+
+    cfg, extra = config["eqdamp"], {**config["physics"], **config["numerics"]}
+    stem = Path(path).stem
+    if str(path).startswith("results/eqdamp/runs/"):
+        if stem not in cfg["runs"]:
+            raise ParameterError(f"{path}: no run {stem!r} in eqdamp.runs", "runs")
+        args = run_args(cfg, stem)
+        return expectation("eqdamp_compare", {**args, **extra}, attrs=attrs(args))
+    if stem.startswith("surface_"):
+        erange = stem[len("surface_"):]
+        if erange not in cfg["surfaces"]["e_ranges"]:
+            raise ParameterError(f"{path}: no e range {erange!r} in eqdamp.surfaces.e_ranges",
+                                 "e_ranges")
+        args = surface_args(cfg, erange)
+        return expectation("eqdamp_surface", {**args, **extra}, attrs=attrs(args))
+    if stem == "sensitivity":
+        args = sensitivity_args(cfg)
+        return expectation("eqdamp_sensitivity", {**args, **extra}, attrs=attrs(args))
+    raise ParameterError(f"{path}: not a dataset of the eqdamp stage", "eqdamp")
+
+
+def expectations(config: Mapping, paths) -> dict:
+    """``{path: dataset_expectation}`` of those of ``paths`` that this stage makes and
+    a consumer reads (``results/eqdamp/*.nc`` but the zeta check; others are left
+    out): the ``expect`` param of a rule reading them."""
+    return {str(p): dataset_expectation(config, str(p)) for p in paths
+            if str(p).startswith("results/eqdamp/") and str(p).endswith(".nc")
+            and not str(p).endswith("zeta_eq_check.nc")}

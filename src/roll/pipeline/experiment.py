@@ -20,6 +20,8 @@ from roll.experiment.study import model_params, wave_excitation
 from roll.params import ParameterError
 
 __all__ = [
+    "dataset_expectation",
+    "expectations",
     "LAW_NAMES",
     "figure_responses",
     "check",
@@ -147,3 +149,51 @@ def run_note(cfg: Mapping) -> str:
             f"to {cal['span_deg'][1]:g} deg; {sim['periods']} principal wave periods from rest "
             f"(waves built up over {cfg['excitation']['ramp_periods']:g}), the first "
             f"{sim['transient']} discarded, {sim['steps_per_period']} RK4 steps per period.")
+
+
+def dataset_expectation(config: Mapping, path: str) -> dict:
+    """What a consumer expects of the chapter-5 dataset ``path`` (calibration, a
+    prediction run ``response_N<motor>_<law>.nc``, sensitivity, free decay): the
+    :func:`roll.checks.expectation` of the run arguments its producing rule writes.
+    The prediction and sensitivity runs also hash the calibrated wave amplitude
+    ``eta``, which only the calibration dataset knows: their other run arguments are
+    compared one by one (``unknown=["eta"]``)."""
+    from pathlib import Path  # noqa: PLC0415
+
+    from roll.checks import expectation  # noqa: PLC0415 - xarray only here
+
+    cfg = config["experiment"]
+    base = {k: cfg[k] for k in ("model", "excitation", "simulation")}
+    stem = Path(path).stem
+    if stem == "calibration":
+        return expectation("experiment_calibration", {**base, "calibration": cfg["calibration"]},
+                           attrs={}, variables=["eta"])
+    if stem == "free_decay":
+        return expectation("experiment_free_decay",
+                           {"model": cfg["model"], "free_decay": cfg["free_decay"]}, attrs={},
+                           variables=["t", "phi_linear", "phi_full"])
+    barriers = cfg.get("barriers_deg", [])
+    if stem == "sensitivity":
+        return expectation("experiment_sensitivity",
+                           {**base, "sensitivity": cfg["sensitivity"], "barriers": barriers,
+                            "eta": None}, attrs={}, unknown=["eta"], variables=["reduction"])
+    runs = {Path(response_file(m, law)).stem: (f"{float(m):g}", law)
+            for m in cfg.get("motor_speeds", []) for law in LAW_NAMES}
+    if stem not in runs:
+        raise ParameterError(f"{path}: not a dataset of the experiment stage (motor speeds "
+                             f"{cfg.get('motor_speeds')}, laws {list(LAW_NAMES)})", "motor_speeds")
+    motor, law = runs[stem]
+    return expectation("experiment_response", {**base, "barriers": barriers, "eta": None,
+                                               "motor": motor, "law": law},
+                       attrs={"motor_speed": float(motor), "law": law,
+                              "periods": cfg["simulation"]["periods"],
+                              "steps_per_period": cfg["simulation"]["steps_per_period"]},
+                       unknown=["eta"], variables=["t", "phi", "phi_max", "reduction"])
+
+
+def expectations(config: Mapping, paths) -> dict:
+    """``{path: dataset_expectation}`` of those of ``paths`` that this stage makes
+    (``results/experiment/*.nc``; others are left out): the ``expect`` param of a
+    rule reading them."""
+    return {str(p): dataset_expectation(config, str(p)) for p in paths
+            if str(p).startswith("results/experiment/") and str(p).endswith(".nc")}

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import csv
 import math
+import re
 from collections.abc import Mapping
 from pathlib import Path
 
@@ -57,13 +58,45 @@ def inputs_of(claims) -> list[str]:
 # --------------------------------------------------------------------------- #
 # compute functions: (args, files, results so far) -> value (float, bool or str)
 # --------------------------------------------------------------------------- #
+#: A registry dataset whose name encodes its case: results/<basins|sf>/<model>_nu<nu>_e<e>.nc.
+_CASE_NAME = re.compile(r"(?:^|/)results/(?P<kind>basins|sf)/(?P<model>[a-z0-9]+)_nu"
+                        r"(?P<nu>\d+(?:\.\d+)?)_e(?P<e>\d+(?:\.\d+)?)\.nc$")
+#: The variables a claim reads from each kind of dataset, and the rule that makes it.
+_CASE_KINDS = {"basins": ("basin_sweep", ["basin", "stability_fraction"]),
+               "sf": ("basin_sweep_sf", ["stability_fraction"])}
+
+
+def case_expectation(path: str) -> dict | None:
+    """What a claim expects of the registry dataset ``path`` when its name encodes
+    the case (``results/sf/model1_nu0.88_e0.8.nc``: an S_f sweep of Model 1 at
+    nu = 0.88, e = 0.8): a :func:`roll.checks.expectation`-like dict of the model, nu
+    and e attributes and the variables of that kind; None for another name."""
+    m = _CASE_NAME.search(str(path))
+    if m is None:
+        return None
+    rule, variables = _CASE_KINDS[m["kind"]]
+    return {"rule": rule, "attrs": {"model": m["model"], "nu": float(m["nu"]), "e": float(m["e"])},
+            "variables": list(variables)}
+
+
+class InputFiles(dict):
+    """The registry path -> file map of :func:`evaluate`, carrying what each file is
+    expected to be (``expect``: registry path -> :func:`roll.checks.expectation`)."""
+
+    def __init__(self, files: Mapping, expect: Mapping | None = None):
+        super().__init__(files)
+        self.expect = dict(expect or {})
+
+
 def _ds(args, files):
-    from roll.checks import read_input  # one line for a corrupt or foreign dataset
+    from roll.checks import read_input  # one line for a corrupt, foreign or wrong dataset
 
     path = args["dataset"]
     if path not in files or not Path(files[path]).is_file():
         raise FileNotFoundError(path)
-    return read_input(files[path])
+    expect = getattr(files, "expect", {})
+    return read_input(files[path], expect.get(path) or expect.get(str(files[path]))
+                      or case_expectation(path))
 
 
 def _grazing_energy(args, files, done):
@@ -158,8 +191,15 @@ def _status(value, claim) -> str:
         else "differs"
 
 
-def evaluate(claims, files: Mapping[str, str]) -> list[dict]:
-    """Reproduced value and status of every claim (in registry order)."""
+def evaluate(claims, files: Mapping[str, str], expect: Mapping | None = None) -> list[dict]:
+    """Reproduced value and status of every claim (in registry order).
+
+    ``files`` maps each registry path to the file to read; ``expect`` maps a
+    registry path to what the dataset must be (:func:`roll.checks.expectation`, the
+    workflow's); without one, a dataset whose name encodes its case is checked
+    against that (:func:`case_expectation`).  A wrong dataset raises
+    :class:`roll.checks.DatasetError` (one line) rather than giving a value."""
+    files = InputFiles(files, expect)
     done: dict[str, dict] = {}
     for c in claims:
         args = c["compute"]
