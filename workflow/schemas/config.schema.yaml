@@ -161,9 +161,9 @@ properties:
     description: >
       Chapter 5 (thesis Secs. 5.2-5.5): identification of the ship model, the dimensional
       roll model eqs. 5.12-5.17 with dry friction and the barrier, and its predictions of the
-      experiment (roll.experiment.study, roll.experiment.model). SI units, angles in
+      experiment (roll.experiment.study, roll.experiment.model; config layer roll.pipeline.experiment). SI units, angles in
       degrees. Cross-field rules (transient < periods, figure motor speeds and barriers among
-      those simulated, model ranges) are checked by roll.experiment.study.check_config.
+      those simulated, model ranges) are checked by roll.pipeline.experiment.check_block.
       Without this section no chapter-5 target is built.
     type: object
     additionalProperties: false
@@ -291,7 +291,7 @@ properties:
       numerics sections; q_i, nu, a, e are this section's. Absent: no eqdamp targets.
       Cross-field rules (transient < periods, n_per_period divides
       numerics.steps_per_period, runs named by figures exist, ...) are checked by
-      roll.eqdamp.study.check_config.
+      roll.pipeline.eqdamp.check_block.
     type: object
     additionalProperties: false
     required: [runs, figures]
