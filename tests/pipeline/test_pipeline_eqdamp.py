@@ -83,3 +83,19 @@ def test_run_notes():
                     "per period, 64 RK4 steps per period.")
     note = P.run_note(cfg, "fig4_52", {"steps_per_period": 64})
     assert note.startswith("*Run:* 20 forcing periods per grid point") and "rms (whole)" in note
+
+
+def test_run_qi_is_hashed_not_the_physics_qi():
+    """The input hash of an eqdamp run follows the run's own q_i (physics.qi = -0.4 used
+    to overwrite it, so a changed run q_i passed the consumer's check)."""
+    physics = {"zeta": 0.01, "gamma": 0.005, "c3": -1.1, "c5": 0.1, "qi": -0.4,
+               "q_capsize": 1.0, "eqdamp_reading": "pi", "model1_jump": "delta_limit",
+               "v_stick": 1.0e-7}
+    numerics = {"steps_per_period": 64, "max_events_per_step": 256}
+    config = {"eqdamp": _config(), "physics": physics, "numerics": numerics}
+    first = P.dataset_expectation(config, "results/eqdamp/runs/r1.nc")
+    assert first["inputs"]["qi"] == -0.2
+    config["eqdamp"]["runs"]["r1"]["qi"] = -0.3
+    second = P.dataset_expectation(config, "results/eqdamp/runs/r1.nc")
+    assert second["inputs"]["qi"] == -0.3
+    assert first["input_hash"] != second["input_hash"]

@@ -20,7 +20,7 @@ from collections.abc import Mapping
 from pathlib import Path
 
 from roll.params import ParameterError, RollParams
-from roll.pipeline.common import numerics, roll_params
+from roll.pipeline.common import hashed_inputs, numerics, roll_params
 
 __all__ = ["diagram_params", "sweep_values", "check", "check_block", "targets",
            "sweep_params", "sweep_arguments", "claims_arguments", "run_note",
@@ -159,14 +159,14 @@ def dataset_expectation(config: Mapping, path: str) -> dict:
 
     block, physics, num = config["bifurcation"], config["physics"], config["numerics"]
     if str(path) == CLAIMS_FILE:
-        inputs = {"table": dict(block["table"]), "classifier": dict(block["classifier"] or {}),
-                  **physics, **num}
+        inputs = hashed_inputs({"table": dict(block["table"]),
+                                "classifier": dict(block["classifier"] or {})}, physics, num)
         return expectation("regime_claims", inputs, variables=CLAIMS_NEEDED)
     fig = Path(path).stem
     if fig not in block["diagrams"]:
         raise ParameterError(f"{path}: no diagram {fig!r} in bifurcation.diagrams", "diagrams")
     sweep = sweep_params(fig, block)
-    inputs = {**sweep, **physics, **num}
+    inputs = hashed_inputs(sweep, physics, num)
     entry = sweep["entry"]
     fixed = "nu" if entry["sweep"] == "a" else "a"
     attrs = {**expected_attrs(inputs), "model": entry["model"], "e": entry["e"],

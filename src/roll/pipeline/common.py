@@ -263,6 +263,14 @@ def numerics(numerics_cfg: Mapping, **override) -> Numerics:
     return Numerics(**{**{k: numerics_cfg[k] for k in NUMERICS_KEYS}, **override})
 
 
+def hashed_inputs(run: Mapping, physics: Mapping, numerics_cfg: Mapping) -> dict:
+    """The run arguments a producer hashes into ``input_hash`` (and a consumer's
+    expectation compares): the ``physics`` and ``numerics`` blocks with the run's own
+    keys over them, so a run's own ``qi`` (an eqdamp run at q_i = -0.2) is hashed,
+    not the physics block's."""
+    return {**physics, **numerics_cfg, **run}
+
+
 def check_globals(physics: Mapping, numerics_cfg: Mapping) -> None:
     """Cross-field checks of the ``physics`` and ``numerics`` blocks (e.g. the
     barrier must lie above ``-q_capsize``); raises

@@ -19,6 +19,7 @@ from collections.abc import Mapping, Sequence
 from roll.eqdamp.errors import sample_indices
 from roll.eqdamp.series import check_run, run_params, surface_grid
 from roll.params import Numerics, ParameterError, check_range
+from roll.pipeline.common import hashed_inputs
 
 __all__ = [
     "dataset_expectation",
@@ -244,8 +245,8 @@ def dataset_expectation(config: Mapping, path: str) -> dict:
     """What a consumer expects of the eqdamp-stage dataset ``path`` (a compare run
     ``results/eqdamp/runs/<run>.nc``, a surface ``results/eqdamp/surface_<range>.nc`` or
     ``results/eqdamp/sensitivity.nc``): the :func:`roll.checks.expectation` of the run
-    arguments its producing rule hashes (its study arguments, physics and numerics;
-    the attributes are the study's own, not the physics block's ``qi``)."""
+    arguments its producing rule hashes (:func:`~roll.pipeline.common.hashed_inputs`
+    of its study arguments; the attributes are the study's own)."""
     from pathlib import Path  # noqa: PLC0415
 
     from roll.checks import expectation, expected_attrs  # noqa: PLC0415 - xarray only here
@@ -253,23 +254,23 @@ def dataset_expectation(config: Mapping, path: str) -> dict:
     def attrs(args):  # the run's own q_i, nu, a, e (the physics block's q_i is hashed over them)
         return {**expected_attrs(args), "steps_per_period": config["numerics"]["steps_per_period"]}
 
-    cfg, extra = config["eqdamp"], {**config["physics"], **config["numerics"]}
+    cfg, physics, num = config["eqdamp"], config["physics"], config["numerics"]
     stem = Path(path).stem
     if str(path).startswith("results/eqdamp/runs/"):
         if stem not in cfg["runs"]:
             raise ParameterError(f"{path}: no run {stem!r} in eqdamp.runs", "runs")
         args = run_args(cfg, stem)
-        return expectation("eqdamp_compare", {**args, **extra}, attrs=attrs(args))
+        return expectation("eqdamp_compare", hashed_inputs(args, physics, num), attrs=attrs(args))
     if stem.startswith("surface_"):
         erange = stem[len("surface_"):]
         if erange not in cfg["surfaces"]["e_ranges"]:
             raise ParameterError(f"{path}: no e range {erange!r} in eqdamp.surfaces.e_ranges",
                                  "e_ranges")
         args = surface_args(cfg, erange)
-        return expectation("eqdamp_surface", {**args, **extra}, attrs=attrs(args))
+        return expectation("eqdamp_surface", hashed_inputs(args, physics, num), attrs=attrs(args))
     if stem == "sensitivity":
         args = sensitivity_args(cfg)
-        return expectation("eqdamp_sensitivity", {**args, **extra}, attrs=attrs(args))
+        return expectation("eqdamp_sensitivity", hashed_inputs(args, physics, num), attrs=attrs(args))
     raise ParameterError(f"{path}: not a dataset of the eqdamp stage", "eqdamp")
 
 
