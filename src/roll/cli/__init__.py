@@ -7,6 +7,7 @@
     roll bifurcation  regimes along a sweep of a or nu
     roll classify     the regime of one initial condition, in words
     roll plot FILE    the standard figure of a dataset roll wrote
+    roll check-config workflow config files, with the line of a YAML error
 
 ``roll <command> --help`` lists every option with its range and default.  Every
 value is checked before any work; a bad one exits with status 2 and one line
@@ -24,11 +25,13 @@ import re
 import sys
 import time
 
-from roll.cli import basin, bifurcation, chart, classify, common, plot, sf, simulate
+from roll.cli import (basin, bifurcation, chart, check_config, classify, common, plot, sf,
+                      simulate)
 
 #: subcommand -> its module (each has ``add_parser(sub)`` and ``run(args, ui)``)
 COMMANDS = {"simulate": simulate, "basin": basin, "sf": sf, "chart": chart,
-            "bifurcation": bifurcation, "classify": classify, "plot": plot}
+            "bifurcation": bifurcation, "classify": classify, "plot": plot,
+            "check-config": check_config}
 
 
 class Parser(argparse.ArgumentParser):
