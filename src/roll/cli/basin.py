@@ -27,7 +27,7 @@ def memory(params, n: int, n_a: int, keep: int) -> float:
     """Estimated peak bytes of a basin sweep of ``n_a`` amplitudes on an n x n grid
     keeping ``keep`` stroboscopic samples per trajectory."""
     inside = n * n * min(1.0, inside_fraction(params, n) + 0.02)
-    return n * n * (34 * n_a + 48) + inside * (120 + 20 * keep) + (1 << 26)
+    return n * n * (34 * n_a + 48) + inside * (120 + 20 * keep) + c.PROCESS_BYTES
 
 
 def checked(args):

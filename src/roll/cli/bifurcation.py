@@ -55,7 +55,7 @@ def run(args, ui: c.Reporter):
     threads = c.check_threads(args.threads)
     c.check_out(args.out, ".nc")
     c.check_memory(n_ic * (len(values) * args.n_samples * 48 + (settings.lyap_periods + 1) * 64
-                           + 8192) + (1 << 26), "--n-ic, --step, --n-samples")
+                           + 8192) + c.PROCESS_BYTES, "--n-ic, --step, --n-samples")
 
     from roll.mapping.bifurcation import bifurcation_sweep  # noqa: PLC0415
 

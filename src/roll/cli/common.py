@@ -29,6 +29,11 @@ OPTION = {
 }
 #: largest grid per axis of a basin (as roll.mapping.basins.convergence_study allows)
 N_MAX = 4001
+#: Peak bytes of a tiny run, before its arrays: Python with numpy, numba, xarray and
+#: netCDF4 loaded.  Measured 217-220 MiB (``roll basin --n 21``, ``roll simulate
+#: --periods 2``); tests/test_memory_estimates.py checks every estimate against the
+#: measured peak of runs of a few hundred MiB.
+PROCESS_BYTES = 256 << 20
 #: most points of one sweep axis
 SWEEP_MAX = 100001
 

@@ -5,9 +5,10 @@ from roll.cli import common as c
 
 HELP = "integrate one trajectory and write a NetCDF time series"
 KERNELS = ("integrate_kernel",)
-#: bytes per dense output row: the five dense columns, the dataset's copies and the writer's
-ROW_BYTES = 64
-FIXED_BYTES = 3 * 200_000 * 8 + (1 << 26)
+#: bytes per dense output row: the five dense columns, the dataset's copies and the
+#: writer's (measured 95 B/row at 2.56e6 rows, with 35 % kept in hand)
+ROW_BYTES = 128
+FIXED_BYTES = 3 * 200_000 * 8 + c.PROCESS_BYTES
 
 
 def add_parser(sub) -> None:
