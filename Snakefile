@@ -9,12 +9,15 @@ One file per stage in workflow/rules/ (common.smk first, collect.smk with one
 target rule per stage last); each stage derives its targets from its config
 section through roll.pipeline.<stage>; rule all collects them all.
 """
+import os
+
 from snakemake.utils import min_version
 
 min_version("9.0")
 
 
-configfile: "config/config.yaml"
+# Absolute, so that `snakemake -d OTHER_DIR` (and a study's own folder) find it.
+configfile: os.path.join(workflow.basedir, "config", "config.yaml")
 
 
 report: "workflow/report/workflow.rst"

@@ -29,6 +29,7 @@ os.environ.update(PYTHONPATH=os.pathsep.join([str(SRC)] + _pythonpath))
 
 from roll.params import ParameterError  # noqa: E402  (after the environment is set)
 from roll.pipeline import common as C  # noqa: E402
+from roll.pipeline import config as CFG  # noqa: E402
 
 
 # --------------------------------------------------------------------------- #
@@ -37,9 +38,10 @@ from roll.pipeline import common as C  # noqa: E402
 # --------------------------------------------------------------------------- #
 def check_config(check, *args):
     """Run a cross-field ``check`` of the library (a stage's ``check(config)``); its
-    ParameterError, which names the config key, becomes "Invalid config: ..."."""
+    ParameterError, which names the config key, becomes "Invalid config: ...";
+    returns what ``check`` returns."""
     try:
-        check(*args)
+        return check(*args)
     except ParameterError as err:
         raise WorkflowError(f"Invalid config: {err}") from None
 
@@ -51,7 +53,7 @@ def check_captions(section, names):
     """The one caption check: every figure ``names`` of config ``section`` (e.g.
     "figures", "bifurcation.diagrams") has its caption file workflow/report/<name>.rst."""
     missing = [n for n in names if not (CAPTION_DIR / f"{n}.rst").is_file()]
-    if missing:
+    if missing and THESIS:  # a study's figures without a caption file get a default one
         raise WorkflowError(
             "Invalid config: no caption file for "
             + ", ".join(f"{section}.{n} (workflow/report/{n}.rst)" for n in missing))
@@ -60,7 +62,11 @@ def check_captions(section, names):
 def caption_text(name, note=""):
     """The caption file of figure ``name`` and, after a blank line, ``note`` (the
     parameters of its run, from the config)."""
-    text = (CAPTION_DIR / f"{name}.rst").read_text(encoding="utf-8").strip()
+    path = CAPTION_DIR / f"{name}.rst"
+    if path.is_file():
+        text = path.read_text(encoding="utf-8").strip()
+    else:  # a study's figure (check_captions let it pass): made from its config entry
+        text = CFG.default_caption(config, name)
     return f"{text}\n\n{note}" if note else text
 
 
@@ -69,7 +75,24 @@ def caption_text(name, note=""):
 # integer keys refusing 21.0 and the min <= max pairs checked.  (A YAML syntax
 # error in a --configfile stops Snakemake itself before this file runs.)
 check_config(C.check_config_files, [*workflow.configfiles, *workflow.overwrite_configfiles])
+
+# Studies (roll.pipeline.config): the thesis replication (the default), or a study
+# of your own, read alone (not over config/config.yaml) and run in its own folder
+# studies/<study>/ (unless -d names another), where its results/ and .snakemake are.
+STUDY, _study_config = check_config(CFG.study_config, config,
+                                    workflow.config_settings.overwrite_config,
+                                    workflow.overwrite_configfiles, REPO)
+if _study_config is not None:
+    config.clear()
+    config.update(_study_config)
+    if Path.cwd().resolve() == REPO.resolve():  # no -d: the study's own folder
+
+        workdir: CFG.study_dir(REPO, STUDY)
+
+
+THESIS = C.is_thesis(config)
 check_config(C.validate_config, config, REPO / "workflow" / "schemas" / "config.schema.yaml")
+check_config(CFG.label_figures, config)
 check_config(C.check_globals, config["physics"], config["numerics"])
 
 FIGURES = config["figures"]
@@ -108,8 +131,9 @@ def physics_caption(wildcards):
 
 
 def figure_category(wildcards):
-    """Report category of ``{fig}``: the thesis chapter, e.g. "Chapter 3"."""
-    return C.thesis_chapter(FIGURES[wildcards.fig]["thesis"])
+    """Report category of ``{fig}``: the thesis chapter, e.g. "Chapter 3" (a study's
+    figures: the study's name)."""
+    return C.thesis_chapter(FIGURES[wildcards.fig]["thesis"]) if THESIS else STUDY
 
 
 # --------------------------------------------------------------------------- #
@@ -150,7 +174,8 @@ def _imported_names(path, module):
 
 @functools.cache
 def lib_deps(script):
-    """The ``src/roll/**.py`` files that ``script`` imports, transitively.
+    """The ``src/roll/**.py`` files that ``script`` imports, transitively (absolute
+    paths, so the rules work from any working directory, ``snakemake -d DIR``).
 
     Parses the script and then every ``roll`` module it reaches (with ``ast``; no
     code is run), following ``import roll.x``, ``from roll.x import y`` (y a
@@ -171,7 +196,7 @@ def lib_deps(script):
                 if file is not None and file not in seen:
                     seen.add(file)
                     todo.append((file, sub))
-    return sorted(file.relative_to(REPO).as_posix() for file in seen)
+    return sorted(file.as_posix() for file in seen)  # absolute: any working directory
 
 
 # The lane kernel compiled once into the numba cache by rule numba_kernels

@@ -9,15 +9,16 @@ this configuration does not make is reported "not computable".
 """
 import roll.replication.claims as CL  # noqa: E402
 
-CLAIMS_REGISTRY = "docs/claims.yaml"
-CLAIMS = CL.load_registry(REPO / CLAIMS_REGISTRY)
+CLAIMS_REGISTRY = str(REPO / "docs" / "claims.yaml")  # absolute: any working directory
+CLAIMS = CL.load_registry(CLAIMS_REGISTRY)
 #: Every dataset and table of the stages the registry reads, for this configuration.
 CLAIM_SOURCES = set(BF.datasets(config) + BASIN_TARGETS + EQDAMP_TARGETS + EXPERIMENT_TARGETS
                     + BIFURCATION_TARGETS)
 #: The registry's inputs that this configuration produces (the others make their
 #: claims "not computable" in the report, and say so).
 CLAIM_INPUTS = [p for p in CL.inputs_of(CLAIMS) if p in CLAIM_SOURCES]
-REPORT_TARGETS = ["results/report/claims.csv", "results/report/claims.md"]
+#: The claims compare with the thesis: its study only.
+REPORT_TARGETS = ["results/report/claims.csv", "results/report/claims.md"] if THESIS else []
 
 
 rule claims:

@@ -17,6 +17,15 @@ type: object
 additionalProperties: false
 required: [figures]
 properties:
+  study:
+    description: >
+      The study this config belongs to (roll.pipeline.config): grace2012, the thesis
+      replication (config/config.yaml, the default), or a study of your own, read alone
+      from config/studies/<study>.yaml (`--config study=NAME`) or from a --configfile that
+      sets it, with its outputs under studies/<study>/.
+    type: string
+    pattern: "^[a-z][a-z0-9_]{0,40}$"
+    default: grace2012
   physics:
     description: Coefficients of the roll equation (thesis eq. 3.3) shared by every figure.
     type: object
@@ -509,7 +518,7 @@ properties:
         type: object
         minProperties: 1
         propertyNames:
-          pattern: "^fig[0-9]+_[0-9]+[a-z]?$"
+          pattern: "^[A-Za-z][A-Za-z0-9_]{0,60}$"
         additionalProperties:
           $ref: "#/$defs/eqdamp_figure"
   bifurcation:
@@ -580,7 +589,7 @@ properties:
           needs a caption file workflow/report/<id>.rst and gives results/figures/<id>.png.
         type: object
         propertyNames:
-          pattern: "^fig[0-9]+_[0-9]+[a-z]?$"
+          pattern: "^[A-Za-z][A-Za-z0-9_]{0,60}$"
         additionalProperties:
           $ref: "#/$defs/bifurcation_diagram"
   panel_search:
@@ -616,13 +625,14 @@ properties:
         $ref: "#/$defs/classifier_settings"
   figures:
     description: >
-      Thesis figures to build, keyed by figure id (fig<chapter>_<number>, e.g. fig3_05
-      for thesis Fig. 3.5). Each entry names its kind and parameters; every id needs a
-      caption file workflow/report/<id>.rst. Targets of rule all are derived from here.
+      Figures to build, keyed by figure id (the thesis study: fig<chapter>_<number>, e.g.
+      fig3_05 for thesis Fig. 3.5, each with a caption file workflow/report/<id>.rst; a
+      study of your own: any id, a default caption where no file exists). Each entry
+      names its kind and parameters. Targets of rule all are derived from here.
     type: object
     minProperties: 1
     propertyNames:
-      pattern: "^fig[0-9]+_[0-9]+[a-z]?$"
+      pattern: "^[A-Za-z][A-Za-z0-9_]{0,60}$"
     additionalProperties:
       $ref: "#/$defs/figure"
 
@@ -742,7 +752,9 @@ $defs:
         maximum: 9223372036854775807
         default: 12345
   thesis:
-    description: Thesis figure number, e.g. "3.5" (written into the PNG metadata and the report).
+    description: >
+      Thesis figure number, e.g. "3.5" (written into the PNG metadata and the report);
+      required in the thesis study, optional in a study of your own (the figure id is used).
     type: string
     pattern: "^[0-9]+\\.[0-9]+[a-z]?$"
   model:
@@ -774,7 +786,7 @@ $defs:
   figure:
     description: One figure; the keys allowed depend on its kind.
     type: object
-    required: [kind, thesis]
+    required: [kind]
     properties:
       kind:
         description: >
@@ -806,7 +818,7 @@ $defs:
     description: Restoring moment Gamma(z) and potential Pi(z) in Zhuravlev's coordinate (thesis Fig. 3.2).
     type: object
     additionalProperties: false
-    required: [kind, thesis]
+    required: [kind]
     properties:
       kind: {description: "Figure kind.", type: string, const: potential}
       thesis: {$ref: "#/$defs/thesis"}
@@ -817,7 +829,7 @@ $defs:
     description: Unperturbed phase portraits z'^2/2 + Pi(z) = H (thesis Fig. 3.3).
     type: object
     additionalProperties: false
-    required: [kind, thesis, orbits]
+    required: [kind, orbits]
     properties:
       kind: {description: "Figure kind.", type: string, const: orbits}
       thesis: {$ref: "#/$defs/thesis"}
@@ -848,7 +860,7 @@ $defs:
       panels. Panels of figures with equal parameters share one simulation.
     type: object
     additionalProperties: false
-    required: [kind, thesis, nu, panels]
+    required: [kind, nu, panels]
     properties:
       kind:
         description: time_history (q against tau), fft (amplitude spectrum of q), phase (q' against q), poincare (stroboscopic samples), combined (a row of all four per panel) or overlay (the series' q and q' on the same axes, with their largest deviation).
@@ -974,7 +986,7 @@ $defs:
     description: The grid of initial conditions over the grazing orbit (thesis Fig. 3.4).
     type: object
     additionalProperties: false
-    required: [kind, thesis]
+    required: [kind]
     properties:
       kind: {description: "Figure kind.", type: string, const: grid}
       thesis: {$ref: "#/$defs/thesis"}
@@ -983,7 +995,7 @@ $defs:
     description: Safe-basin panels; panel keys override the figure's model, nu, a, e.
     type: object
     additionalProperties: false
-    required: [kind, thesis, panels]
+    required: [kind, panels]
     properties:
       kind: {description: "Figure kind.", type: string, const: basins}
       thesis: {$ref: "#/$defs/thesis"}
@@ -1004,7 +1016,7 @@ $defs:
     description: Stability fraction against a; panels of curves, each curve one S_f sweep.
     type: object
     additionalProperties: false
-    required: [kind, thesis, panels]
+    required: [kind, panels]
     properties:
       kind: {description: "Figure kind.", type: string, const: stability_fraction}
       thesis: {$ref: "#/$defs/thesis"}
@@ -1040,7 +1052,7 @@ $defs:
     description: Stability boundaries against nu with one integrity chart per model (thesis Fig. 4.31).
     type: object
     additionalProperties: false
-    required: [kind, thesis, models]
+    required: [kind, models]
     properties:
       kind: {description: "Figure kind.", type: string, const: stability_boundary}
       thesis: {$ref: "#/$defs/thesis"}
@@ -1061,7 +1073,7 @@ $defs:
     description: One chapter-5 figure; which keys matter depends on its kind.
     type: object
     additionalProperties: false
-    required: [kind, thesis]
+    required: [kind]
     properties:
       kind:
         description: >
@@ -1088,7 +1100,7 @@ $defs:
       3-D error surfaces) or contour (Figs. 4.51-4.54).
     type: object
     additionalProperties: false
-    required: [kind, thesis]
+    required: [kind]
     properties:
       kind:
         description: overlay, history, energy, surface or contour.
@@ -1154,7 +1166,7 @@ $defs:
     type: object
     additionalProperties: false
     orderedKeys: [[start, stop]]
-    required: [thesis, sweep, start, stop, step]
+    required: [sweep, start, stop, step]
     properties:
       thesis: {$ref: "#/$defs/thesis"}
       model:

@@ -46,5 +46,9 @@ def run(args, ui: c.Reporter):
     except ParameterError as err:
         raise c.CliError("config", str(err)) from None
     n_fig = len(config.get("figures") or {})
-    names = " + ".join(["config/config.yaml", *args.files])
-    return None, f"{names}: valid ({n_fig} figures)"
+    study = config.get("study", "grace2012")
+    if study == "grace2012":
+        names = " + ".join(["config/config.yaml", *args.files])
+        return None, f"{names}: valid ({n_fig} figures)"
+    return None, (f"study {study} ({' + '.join(args.files)}): valid ({n_fig} figures; outputs "
+                  f"under studies/{study}/)")

@@ -20,7 +20,7 @@ from collections.abc import Mapping
 from pathlib import Path
 
 from roll.params import ParameterError, RollParams
-from roll.pipeline.common import hashed_inputs, numerics, roll_params
+from roll.pipeline.common import hashed_inputs, is_thesis, numerics, roll_params
 
 __all__ = ["diagram_params", "sweep_values", "check", "check_block", "targets",
            "sweep_params", "sweep_arguments", "claims_arguments", "run_note",
@@ -87,11 +87,13 @@ def check(config: Mapping) -> None:
 
 
 def targets(config: Mapping) -> list[str]:
-    """The diagram figures and the regime table (nothing without a ``bifurcation`` block)."""
+    """The diagram figures and, for the thesis study, the regime table (the thesis's
+    regimes in words; nothing without a ``bifurcation`` block)."""
     block = config.get("bifurcation")
     if not block:
         return []
-    return [f"results/figures/{f}.png" for f in block["diagrams"]] + ["results/tables/regimes.csv"]
+    figures = [f"results/figures/{f}.png" for f in block["diagrams"]]
+    return figures + (["results/tables/regimes.csv"] if is_thesis(config) else [])
 
 
 def sweep_params(fig: str, block: Mapping) -> dict:

@@ -22,6 +22,9 @@ __all__ = ["NUMERICS_KEYS", "check_config_files", "validate_config", "format_num
 
 #: Keys of the config's ``numerics`` block (the :class:`~roll.params.Numerics` fields).
 NUMERICS_KEYS = ("steps_per_period", "max_events_per_step")
+#: The thesis replication's study name (config key ``study``; the default), see
+#: :mod:`roll.pipeline.config`.
+THESIS_STUDY = "grace2012"
 
 
 # --------------------------------------------------------------------------- #
@@ -295,6 +298,16 @@ def coefficients_text(physics: Mapping) -> str:
 def physics_note(physics: Mapping) -> str:
     """The caption sentence of a figure that depends on the coefficients only."""
     return f"*Parameters:* {coefficients_text(physics)}."
+
+
+def study_of(config: Mapping) -> str:
+    """The study a (merged) config belongs to: its ``study`` key, else the thesis's."""
+    return str(config.get("study") or THESIS_STUDY)
+
+
+def is_thesis(config: Mapping) -> bool:
+    """Whether ``config`` is the thesis replication (whose claims are evaluated)."""
+    return study_of(config) == THESIS_STUDY
 
 
 def thesis_chapter(thesis: str) -> str:
