@@ -745,22 +745,20 @@ claims:
   thesis_value: 'yes'
   compute:
     function: table_value
-    table: results/tables/regimes.csv
+    table: results/tables/panel_search.csv
     row:
-      section: 3.4.1.1
-      thesis_figure: 3.5(d)
       model: elastic
+      e: '1.0'
       nu: '0.88'
       a: '0.094'
-      z0: ''
-      dz0: ''
-      thesis_regime: multi_periodic
-    column: occurs
+      target: multi-periodic, k = 4, 2 impacts per 4 T
+    column: found
   tolerance: 0
-  tolerance_reason: the regime occurs (at the stated initial condition, or in the seeded sample of the
-    grazing-orbit domain) or it does not
-  evidence: results/tables/regimes.csv lists the regimes found in the sample; the default sample is small
-    (config bifurcation), the paper config uses 32 initial conditions per amplitude
+  tolerance_reason: the regime is found in the panel's seeded search of the grazing-orbit domain or it
+    is not
+  evidence: 'the search of the figure panel fig3_05 (d) (results/tables/panel_search.csv, config panel_search:
+    its n_ic seeded initial conditions, classified after settling), the same run the figure draws; the
+    smoke config searches only a few initial conditions'
 - id: regime_04_fig3_5e
   section: 3.4.1.1
   figure: 3.5(e)
@@ -813,25 +811,15 @@ claims:
   figure: '3.10'
   words: 'elastic e = 1.0, nu = 0.88, a = 0.084: rollover (rollover motion exists for excitation amplitude
     a >= 0.084)'
-  thesis_value: 'yes'
+  thesis_value: 0.084
   compute:
-    function: table_value
-    table: results/tables/regimes.csv
-    row:
-      section: 3.4.1.1
-      thesis_figure: '3.10'
-      model: elastic
-      nu: '0.88'
-      a: '0.084'
-      z0: ''
-      dz0: ''
-      thesis_regime: rollover
-    column: occurs
-  tolerance: 0
-  tolerance_reason: the regime occurs (at the stated initial condition, or in the seeded sample of the
-    grazing-orbit domain) or it does not
-  evidence: results/tables/regimes.csv lists the regimes found in the sample; the default sample is small
-    (config bifurcation), the paper config uses 32 initial conditions per amplitude
+    function: erosion_onset
+    dataset: results/sf/elastic_nu0.88_e1.nc
+  tolerance: 0.004
+  tolerance_reason: half the a-step 0.004 of the thesis plus half of ours
+  evidence: 'the same computation as onset_elastic_nu0.88 (rollover from some initial conditions = S_f
+    < 1, the S_f sweep the S_f and basin figures draw), not a separate sample: the onset moves with the
+    run length N (results/figures/extra_basin_convergence.png)'
 - id: regime_07_fig3_5
   section: 3.4.1.1
   figure: '3.5'
@@ -1001,25 +989,15 @@ claims:
   figure: '3.16'
   words: 'elastic e = 1.0, nu = 0.94, a = 0.064: rollover (rollover motion exists for excitation amplitude
     a >= 0.064)'
-  thesis_value: 'yes'
+  thesis_value: 0.064
   compute:
-    function: table_value
-    table: results/tables/regimes.csv
-    row:
-      section: 3.4.1.2
-      thesis_figure: '3.16'
-      model: elastic
-      nu: '0.94'
-      a: '0.064'
-      z0: ''
-      dz0: ''
-      thesis_regime: rollover
-    column: occurs
-  tolerance: 0
-  tolerance_reason: the regime occurs (at the stated initial condition, or in the seeded sample of the
-    grazing-orbit domain) or it does not
-  evidence: results/tables/regimes.csv lists the regimes found in the sample; the default sample is small
-    (config bifurcation), the paper config uses 32 initial conditions per amplitude
+    function: erosion_onset
+    dataset: results/sf/elastic_nu0.94_e1.nc
+  tolerance: 0.004
+  tolerance_reason: half the a-step 0.004 of the thesis plus half of ours
+  evidence: 'the same computation as onset_elastic_nu0.94 (rollover from some initial conditions = S_f
+    < 1, the S_f sweep the S_f and basin figures draw), not a separate sample: the onset moves with the
+    run length N (results/figures/extra_basin_convergence.png)'
 - id: regime_15_fig3_17a
   section: 3.4.1.3
   figure: 3.17(a)
@@ -1052,45 +1030,33 @@ claims:
   thesis_value: 'yes'
   compute:
     function: table_value
-    table: results/tables/regimes.csv
+    table: results/tables/panel_search.csv
     row:
-      section: 3.4.1.3
-      thesis_figure: 3.17(b)
       model: elastic
+      e: '1.0'
       nu: '1.2'
       a: '0.088'
-      z0: ''
-      dz0: ''
-      thesis_regime: period_one_impact
-    column: occurs
+      target: period-1 with impact, k = 1, 1 impact per 1 T
+    column: found
   tolerance: 0
-  tolerance_reason: the regime occurs (at the stated initial condition, or in the seeded sample of the
-    grazing-orbit domain) or it does not
-  evidence: results/tables/regimes.csv lists the regimes found in the sample; the default sample is small
-    (config bifurcation), the paper config uses 32 initial conditions per amplitude
+  tolerance_reason: the regime is found in the panel's seeded search of the grazing-orbit domain or it
+    is not
+  evidence: 'the search of the figure panel fig3_17 (b) (results/tables/panel_search.csv, config panel_search:
+    its n_ic seeded initial conditions, classified after settling), the same run the figure draws; the
+    smoke config searches only a few initial conditions'
 - id: regime_17_fig3_22
   section: 3.4.1.3
   figure: '3.22'
   words: 'elastic e = 1.0, nu = 1.2, a = 0.044: rollover (it coexists with rollover motion for a >= 0.044)'
-  thesis_value: 'yes'
+  thesis_value: 0.044
   compute:
-    function: table_value
-    table: results/tables/regimes.csv
-    row:
-      section: 3.4.1.3
-      thesis_figure: '3.22'
-      model: elastic
-      nu: '1.2'
-      a: '0.044'
-      z0: ''
-      dz0: ''
-      thesis_regime: rollover
-    column: occurs
-  tolerance: 0
-  tolerance_reason: the regime occurs (at the stated initial condition, or in the seeded sample of the
-    grazing-orbit domain) or it does not
-  evidence: results/tables/regimes.csv lists the regimes found in the sample; the default sample is small
-    (config bifurcation), the paper config uses 32 initial conditions per amplitude
+    function: erosion_onset
+    dataset: results/sf/elastic_nu1.2_e1.nc
+  tolerance: 0.004
+  tolerance_reason: half the a-step 0.004 of the thesis plus half of ours
+  evidence: 'the same computation as onset_elastic_nu1.2 (rollover from some initial conditions = S_f
+    < 1, the S_f sweep the S_f and basin figures draw), not a separate sample: the onset moves with the
+    run length N (results/figures/extra_basin_convergence.png)'
 - id: regime_18_fig3_22
   section: 3.4.1.3
   figure: '3.22'

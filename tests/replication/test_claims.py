@@ -51,3 +51,17 @@ def test_evaluate_statuses(tmp_path):
     md = (tmp_path / "c.md").read_text()
     assert "5 claims: 3 reproduced, 1 differs, 1 not computable." in md
     assert (tmp_path / "c.csv").read_text().count("\n") == 6
+
+
+def test_one_computation_per_fact_in_the_registry():
+    """A rollover-onset statement of the regime text is the same fact as the S_f
+    onset claim: the same function on the same S_f dataset; regimes shown in a
+    searched figure panel read that panel's search (the run the figure draws)."""
+    claims = {c["id"]: c for c in CL.load_registry(ROOT / "docs" / "claims.yaml")}
+    for regime, onset in (("regime_06_fig3_10", "onset_elastic_nu0.88"),
+                          ("regime_14_fig3_16", "onset_elastic_nu0.94"),
+                          ("regime_17_fig3_22", "onset_elastic_nu1.2")):
+        assert claims[regime]["compute"] == claims[onset]["compute"]
+        assert claims[regime]["thesis_value"] == claims[onset]["thesis_value"]
+    for regime in ("regime_03_fig3_5d", "regime_16_fig3_17b"):
+        assert claims[regime]["compute"]["table"] == "results/tables/panel_search.csv"

@@ -13,7 +13,7 @@ CLAIMS_REGISTRY = str(REPO / "docs" / "claims.yaml")  # absolute: any working di
 CLAIMS = CL.load_registry(CLAIMS_REGISTRY)
 #: Every dataset and table of the stages the registry reads, for this configuration.
 CLAIM_SOURCES = set(BF.datasets(config) + BASIN_TARGETS + EQDAMP_TARGETS + EXPERIMENT_TARGETS
-                    + BIFURCATION_TARGETS)
+                    + BIFURCATION_TARGETS + RESPONSE_TARGETS)
 #: The registry's inputs that this configuration produces (the others make their
 #: claims "not computable" in the report, and say so).
 CLAIM_INPUTS = [p for p in CL.inputs_of(CLAIMS) if p in CLAIM_SOURCES]
