@@ -22,7 +22,11 @@ MODEL1_JUMPS = ("delta_limit", "restitution")  # exp(-(1-e)) (default) or e
 
 # layout of the float64 parameter vector handed to the kernels
 P_ZETA, P_GAMMA, P_C3, P_C5, P_QI, P_A, P_NU, P_R, P_K, P_QCAP, P_VSTICK = range(11)
-N_P = 11
+#: Model 2's factor sgn(s) (1 + K sgn(s v)) / (1 - K^2) of eq. 4.9 for modes 0-3,
+#: computed once (roll.models.kernel_params) with the operations the field used to
+#: do per call, so the field is bit for bit the same without a division per call.
+P_M2F = 11
+N_P = 15
 
 
 class ParameterError(ValueError):

@@ -217,6 +217,11 @@ def kernel_params(params) -> tuple:
     p[P.P_K] = jump_constant(params)
     p[P.P_QCAP] = params.q_capsize
     p[P.P_VSTICK] = params.v_stick
+    K = float(p[P.P_K])
+    for mode in range(4):  # the same operations, in the same order, as eq. 4.9 per call
+        ss = 1.0 - 2.0 * (mode & 1)
+        ssv = ss * (1.0 - 2.0 * ((mode >> 1) & 1))
+        p[P.P_M2F + mode] = ss * (1.0 + K * ssv) / (1.0 - K * K)
     return tuple(float(x) for x in p)
 
 

@@ -17,7 +17,7 @@ only the mode.  Crossing s = 0 maps q' -> -e q'.
 from numba import njit
 
 from roll.models.common import continuous_side, folded_screen, folded_screened_surface, sign_of
-from roll.params import P_A, P_C3, P_C5, P_GAMMA, P_K, P_QI, P_ZETA
+from roll.params import P_A, P_C3, P_C5, P_GAMMA, P_K, P_M2F, P_QI, P_ZETA
 
 N_SURFACES = 2
 NATIVE_NAMES = (("s", "Ivanov coordinate s"), ("v", "Ivanov velocity v"))
@@ -46,7 +46,11 @@ def rhs(mode, s, v, sv, p):
     q = ss * s + p[P_QI]
     q2 = q * q
     moment = -q * (1.0 + q2 * (p[P_C3] + q2 * p[P_C5])) + p[P_A] * sv
-    dv = -p[P_ZETA] * v - p[P_GAMMA] * v * abs(R * v) + ss * (1.0 + K * ssv) / (1.0 - K * K) * moment
+    # ss (1 + K ssv) / (1 - K^2), precomputed per mode (a select, not a division)
+    lo = p[P_M2F] if (mode & 1) == 0 else p[P_M2F + 1]
+    hi = p[P_M2F + 2] if (mode & 1) == 0 else p[P_M2F + 3]
+    factor = lo if (mode & 2) == 0 else hi
+    dv = -p[P_ZETA] * v - p[P_GAMMA] * v * abs(R * v) + factor * moment
     return R * v, dv
 
 
