@@ -278,7 +278,7 @@ figures:
     model: elastic
     a: 0.08
     e: 1.0
-    ncols: 4
+    ncols: 2  # 2 x 4 panels, as the thesis lays them out: readable at page width
     panels: [{nu: 0.6}, {nu: 0.92}, {nu: 0.96}, {nu: 1.0}, {nu: 1.12}, {nu: 1.2}, {nu: 1.28}, {nu: 1.4}]
 
   # --- Secs. 4.2-4.3: basins and S_f of Model 1 and Model 2 (e = 0.8) -------

@@ -60,7 +60,8 @@ def grid_figure(z0, dz0, inside, qi, c3, c5, out, thesis_figure, caption):
 
 def basin_panels(panels: Sequence[dict], out, thesis_figure, caption, ncols=2):
     """One safe-basin panel per entry ``{"basin": 2-D array (z0, dz0) of flag
-    values 0/1/2, "z0", "dz0", "title", "qi", "c3", "c5", "sf"}``."""
+    values 0/1/2, "z0", "dz0", "title", "qi", "c3", "c5", "sf"}``; S_f is written
+    in the panel title (a box would hide part of the basin)."""
     panels = list(panels)
 
     def draw(ax, i):
@@ -73,10 +74,10 @@ def basin_panels(panels: Sequence[dict], out, thesis_figure, caption, ncols=2):
                   extent=(z0[0] - dz, z0[-1] + dz, dz0[0] - dv, dz0[-1] + dv))
         _orbit(ax, p["qi"], p["c3"], p["c5"])
 
-    texts = [f"$S_f$ = {p['sf']:.3f}" for p in panels]
-    return style.panel_figure(len(panels), draw, titles=[p["title"] for p in panels],
+    titles = [f"{style.thesis_text(p['title'])}, $S_f = {p['sf']:.3f}$" for p in panels]
+    return style.panel_figure(len(panels), draw, titles=titles,
                          xlabel=Z_LABEL, ylabel=DZ_LABEL, out=out, thesis_figure=thesis_figure,
-                         caption=caption, ncols=ncols, texts=texts)
+                         caption=caption, ncols=ncols)
 
 
 def sf_panels(panels: Sequence[dict], out, thesis_figure, caption, ncols=1):
@@ -103,25 +104,26 @@ def boundary_figure(models: Sequence[dict], out, thesis_figure, caption):
     """Fig. 4.31 plus the integrity chart.  Each model ``{"label", "nu", "onset",
     "full", "a", "sf" (nu x a)}``: panel (a) erosion-onset (solid) and
     full-erosion (dashed) amplitudes against nu, the region above full erosion
-    of the first model shaded; then one S_f(nu, a) map per model."""
-    models = list(models)
+    of the first model shaded (legend below the panels, off the curves); then one
+    S_f(nu, a) map per model."""
+    models = [dict(m, label=style.thesis_text(m["label"])) for m in models]
     n = 1 + len(models)
+    handles = {}
 
     def draw(ax, i):
         if i == 0:
             for j, m in enumerate(models):
                 c = style.CYCLE[j % len(style.CYCLE)]
-                ax.plot(m["nu"], m["onset"], color=c, lw=1.2, marker=".", ms=3,
-                        label=f"{m['label']}: erosion starts")
-                ax.plot(m["nu"], m["full"], color=c, lw=1.0, ls="--",
-                        label=f"{m['label']}: fully eroded")
+                (h1,) = ax.plot(m["nu"], m["onset"], color=c, lw=1.2, marker=".", ms=3)
+                (h2,) = ax.plot(m["nu"], m["full"], color=c, lw=1.0, ls="--")
+                handles[f"{m['label']}: erosion starts"] = h1
+                handles[f"{m['label']}: fully eroded"] = h2
             top = max(float(np.nanmax(m["a"])) for m in models)
             m0 = models[0]
             full = np.where(np.isfinite(m0["full"]), m0["full"], top)
-            ax.fill_between(m0["nu"], full, top, color="0.85", lw=0, zorder=0,
-                            label=f"unbounded ({m0['label']})")
+            handles[f"unbounded ({m0['label']})"] = ax.fill_between(
+                m0["nu"], full, top, color="0.85", lw=0, zorder=0)
             ax.set_ylim(0, top)
-            ax.legend(fontsize=6, loc="lower right", ncols=1)
             return
         m = models[i - 1]
         im = ax.pcolormesh(m["nu"], m["a"], np.asarray(m["sf"]).T, cmap="cividis", vmin=0,
@@ -129,8 +131,10 @@ def boundary_figure(models: Sequence[dict], out, thesis_figure, caption):
         ax.figure.colorbar(im, ax=ax, label=SF_LABEL)
 
     titles = ["stability boundaries"] + [f"$S_f(\\nu, a)$, {m['label']}" for m in models]
-    return style.panel_figure(n, draw, titles=titles, xlabel=NU_LABEL, ylabel=A_LABEL, out=out,
-                         thesis_figure=thesis_figure, caption=caption, ncols=2)
+    return style.panel_figure(n, draw, titles=titles, xlabel=NU_LABEL, ylabel=r"amplitude $a$ (1)",
+                              out=out,
+                         thesis_figure=thesis_figure, caption=caption, ncols=2,
+                         legend=_LegendFrom(handles))
 
 
 def convergence_figure(studies: Sequence[dict], out, thesis_figure, caption):
@@ -146,11 +150,12 @@ def convergence_figure(studies: Sequence[dict], out, thesis_figure, caption):
         ax.set_xscale("log", base=2)
         ax.set_xticks(s["x"], [str(x) for x in s["x"]])
         ax.set_ylim(-0.03, 1.03)
-        ax.set_title(s["title"])
+        style.title_panel(ax, s["title"], i, len(studies))
         ax.set_xlabel(s["xlabel"])
         ax.set_ylabel(SF_LABEL)
-        style.panel_label(ax, i)
-    axes[0].legend(fontsize=7)
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, [style.thesis_text(lab) for lab in labels], loc="outside lower center",
+               ncols=style.legend_columns(labels))
     return style.save(fig, out, thesis_figure, caption)
 
 

@@ -126,7 +126,7 @@ def bifurcation_figure(ds: xr.Dataset, out, thesis_figure: str, caption: str,
         ax.axhline(float(qi), color=style.REFERENCE_COLOUR, linestyle="--", linewidth=0.7,
                    zorder=1)
     ax.set_ylabel(r"stroboscopic roll $q(kT)$ (1)")
-    ax.set_title(title if title is not None else _default_title(ds))
+    style.fit_title(ax, style.thesis_text(title if title is not None else _default_title(ds)))
     style.panel_label(ax, 0)
     if show_exponent:
         bx = axes[1]
@@ -164,12 +164,12 @@ def bifurcation_figure(ds: xr.Dataset, out, thesis_figure: str, caption: str,
 def _default_title(ds: xr.Dataset) -> str:
     P = ds.attrs["sweep_parameter"]
     model = ds.attrs.get("model", "")
-    parts = [str(model)]
+    parts = [style.MODEL_NAMES.get(str(model), str(model))]
     if "e" in ds.attrs and model != "elastic":
-        parts.append(f"e = {float(ds.attrs['e']):g}")
+        parts.append(f"$e = {float(ds.attrs['e']):g}$")
     other = "a" if P == "nu" else "nu"
     if other in ds.attrs:
-        sym = "a" if other == "a" else "ν"
-        parts.append(f"{sym} = {float(ds.attrs[other]):g}")
+        sym = "a" if other == "a" else r"\nu"
+        parts.append(f"${sym} = {float(ds.attrs[other]):g}$")
     parts.append(f"{int(ds.attrs.get('n_ic', ds.sizes['ic']))} initial conditions")
     return ", ".join(parts)

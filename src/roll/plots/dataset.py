@@ -33,9 +33,11 @@ def dataset_kind(ds) -> str | None:
 
 def _label(ds) -> str:
     at = ds.attrs
-    text = f"{at.get('model', '?')}"
+    from roll.plots.style import MODEL_NAMES  # noqa: PLC0415  (matplotlib only when drawing)
+
+    text = MODEL_NAMES.get(str(at.get("model")), str(at.get("model", "?")))
     if at.get("model") != "elastic" and "e" in at:
-        text += f", e = {float(at['e']):g}"
+        text += f", $e = {float(at['e']):g}$"
     return text
 
 
@@ -53,7 +55,7 @@ def plot_dataset(ds, out, caption: str | None = None, kind: str | None = None) -
     if kind == "trajectory":
         from roll.plots.response import combined_panels  # noqa: PLC0415
 
-        label = f"{_label(ds)}, nu = {float(at['nu']):g}, a = {float(at['a']):g}"
+        label = rf"{_label(ds)}, $\nu = {float(at['nu']):g}$, $a = {float(at['a']):g}$"
         return combined_panels([ds], [label], out, "roll plot", caption)
     if kind == "bifurcation":
         from roll.plots.bifurcation import bifurcation_figure  # noqa: PLC0415
@@ -68,7 +70,7 @@ def plot_dataset(ds, out, caption: str | None = None, kind: str | None = None) -
     if kind == "sf":
         curve = dict(a=ds.a.values, sf=ds.stability_fraction.values,
                      se=ds.stability_fraction_stderr.values, label=_label(ds))
-        return bp.sf_panels([dict(title=f"nu = {float(at['nu']):g}", curves=[curve])], out,
+        return bp.sf_panels([dict(title=rf"$\nu = {float(at['nu']):g}$", curves=[curve])], out,
                             "roll plot", caption)
     sweep = "a" in ds.basin.dims
     amps = ds.a.values if sweep else np.array([float(at["a"])])
@@ -77,6 +79,6 @@ def plot_dataset(ds, out, caption: str | None = None, kind: str | None = None) -
     for i in pick:
         one = ds.isel(a=int(i)) if sweep else ds
         panels.append(dict(basin=one.basin.values, z0=ds.z0.values, dz0=ds.dz0.values,
-                           title=f"a = {float(amps[i]):g}", qi=float(at["qi"]), c3=float(at["c3"]),
+                           title=f"$a = {float(amps[i]):g}$", qi=float(at["qi"]), c3=float(at["c3"]),
                            c5=float(at["c5"]), sf=float(one.stability_fraction)))
     return bp.basin_panels(panels, out, "roll plot", caption, ncols=min(2, len(panels)))

@@ -6,9 +6,10 @@
 * :func:`history_figure` - Figs. 4.41-4.46: Model 2 against eqdamp, roll angle
   (``var="q"``) or total energy E(q, q') of eq. 4.32 (``var="energy"``), one panel
   per time window, with the energy errors written on each panel.
-* :func:`surface_figure` - Figs. 4.47-4.50: 3-D error surfaces over (e, nu).
+* :func:`surface_figure` - Figs. 4.47-4.50: the error over (e, nu) as colour maps
+  with a colour bar (the thesis draws 3-D surfaces, whose values cannot be read).
 * :func:`contour_figure` - Figs. 4.51-4.54: contour maps, black (0 %) to white
-  (100 %) as in the thesis.
+  (100 %) as in the thesis; capsized cells hatched in blue, not white.
 
 Inputs are datasets of :func:`roll.eqdamp.study.compare_run` and
 :func:`roll.eqdamp.study.error_surface`; these functions only draw.  :data:`FIGURES`
@@ -21,13 +22,12 @@ from collections.abc import Mapping, Sequence
 import matplotlib as mpl
 import numpy as np
 import xarray as xr
-from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 
 from roll.plots import style
 
-__all__ = ["overlay_figure", "history_figure", "surface_figure", "contour_figure",
+__all__ = ["overlay_figure", "history_figure", "surface_figure", "contour_figure", "percent_text",
            "impact_statement", "SERIES_STYLE", "series_label", "FIGURES"]
 
 #: Legend text of each series of a comparison dataset.
@@ -152,6 +152,21 @@ def overlay_figure(ds: xr.Dataset, out, thesis_figure: str, caption: str,
     return style.save(fig, out, thesis_figure, caption)
 
 
+def percent_text(fraction: float) -> str:
+    """A relative error as a percentage, two significant digits, in math text:
+    0.0123 -> "1.2 %", 94.4 -> "$9.4 \\times 10^{3}$ %", NaN -> "n/a"."""
+    x = 100.0 * float(fraction)
+    if not np.isfinite(x):
+        return "n/a"
+    if x == 0.0 or 0.01 <= abs(x) < 1000.0:
+        return f"{x:.2g} %"
+    exp = int(np.floor(np.log10(abs(x))))
+    mant = x / 10.0 ** exp
+    if round(abs(mant), 1) >= 10.0:
+        mant, exp = mant / 10.0, exp + 1
+    return rf"${mant:.1f} \times 10^{{{exp}}}$ %"
+
+
 def _error_text(ds: xr.Dataset, names: Sequence[str]) -> str:
     rows = []
     for s in names:
@@ -159,10 +174,10 @@ def _error_text(ds: xr.Dataset, names: Sequence[str]) -> str:
             continue
         row = ds.sel(series=s)
         rows.append(
-            f"{SHORT.get(s, s)}: RMS {100 * float(row['error_rms_whole']):.3g} % "
-            f"(steady {100 * float(row['error_rms_steady']):.3g} %), "
-            f"4.34 {100 * float(row['error_printed_whole']):.3g} % "
-            f"(steady {100 * float(row['error_printed_steady']):.3g} %)")
+            f"{SHORT.get(s, s)}: RMS {percent_text(row['error_rms_whole'])} "
+            f"(steady {percent_text(row['error_rms_steady'])}), "
+            f"eq. (4.34): {percent_text(row['error_printed_whole'])} "
+            f"(steady {percent_text(row['error_printed_steady'])})")
     return "\n".join(rows)
 
 
@@ -226,6 +241,25 @@ def _panel_title(ds, reading, error, window):
             + f"{DEFINITION_TEXT[error]}, {WINDOW_TEXT[window]}")
 
 
+#: Fill of the capsized cells of the error maps: no error is defined there, so
+#: they must not look like any error value (white would read as 100 %).
+CAPSIZED_STYLE = {"facecolor": style.OKABE_ITO[2], "edgecolor": "0.2", "hatch": "////"}
+
+
+def _capsized_cells(ax, e, nu, z):
+    """Hatch the grid cells of ``z`` (nu, e) that are NaN (capsized runs)."""
+    bad = ~np.isfinite(z)
+    if bad.any():
+        ax.pcolor(e, nu, np.ma.masked_where(~bad, np.ones_like(z)), shading="nearest",
+                  cmap=mpl.colors.ListedColormap([CAPSIZED_STYLE["facecolor"]]),
+                  edgecolor=CAPSIZED_STYLE["edgecolor"], hatch=CAPSIZED_STYLE["hatch"],
+                  linewidth=0.0)
+
+
+def _capsized_patch():
+    return Patch(**CAPSIZED_STYLE, label="capsized (no error defined)")
+
+
 def _amplitude(ds, qi):
     return float(ds["a"].sel(qi=qi))
 
@@ -233,37 +267,34 @@ def _amplitude(ds, qi):
 def surface_figure(surfaces: Mapping[str, xr.Dataset], qi: float, out, thesis_figure: str,
                    caption: str, error: str = "rms", window: str = "whole",
                    readings: Sequence[str] = ("pi", "2pi"), zmax: float = 100.0):
-    """Figs. 4.47-4.50: 3-D error surfaces over (e, nu) at barrier ``qi``, one
-    panel per (reading, e range); values above ``zmax`` percent are drawn at
-    ``zmax``, capsized grid points (NaN) are left out."""
+    """Figs. 4.47-4.50: the error over (e, nu) at barrier ``qi`` as a colour map,
+    one panel per (reading, e range), with one colour bar; values above ``zmax``
+    percent take the top colour (the bar's arrow), capsized grid points (NaN) are
+    hatched blue (no error defined)."""
     ranges, readings = _grid_layout(surfaces, readings)
-    style.apply()
-    nr, nc = len(readings), len(ranges)
-    fig = Figure(figsize=(style.FIG_WIDTH_IN, 0.5 * style.FIG_WIDTH_IN * nr + 0.3),
-                 layout="constrained")
-    cmap = mpl.colormaps["gray"]
+    fig, axes = style.panel_grid(len(ranges) * len(readings), ncols=len(ranges),
+                                 panel_aspect=0.8)
+    cmap = mpl.colormaps["viridis"]
+    mesh, capsized = None, False
     i = 0
     for r in readings:
         for name in ranges:
-            ds = surfaces[name]
+            ax, ds = axes[i], surfaces[name]
             nu, e, z = _surface_values(ds, qi, r, error, window)
-            E, NU = np.meshgrid(e, nu)
-            zc = np.clip(z, 0.0, zmax)
-            ax = fig.add_subplot(nr, nc, i + 1, projection="3d")
-            ax.plot_surface(E, NU, np.ma.masked_invalid(zc), cmap=cmap, vmin=0.0, vmax=zmax,
-                            edgecolor="0.45", linewidth=0.2, rstride=1, cstride=1,
-                            shade=False, antialiased=True)
-            ax.set_xlabel(r"$e$", labelpad=-3)
-            ax.set_ylabel(r"$\nu$", labelpad=-3)
-            ax.set_zlabel("error (%)", labelpad=-4)
-            ax.set_zlim(0.0, zmax)
-            ax.tick_params(labelsize=6, pad=-1)
-            ax.view_init(elev=32, azim=-55)
-            ax.set_box_aspect(None, zoom=0.88)
-            ax.set_title(_panel_title(ds, r, error, window), fontsize=7.5)
-            ax.text2D(0.0, 1.0, f"({chr(97 + i)})", transform=ax.transAxes, fontweight="bold",
-                      ha="left", va="top")
+            mesh = ax.pcolormesh(e, nu, np.ma.masked_invalid(z), cmap=cmap, vmin=0.0,
+                                 vmax=zmax, shading="nearest")
+            _capsized_cells(ax, e, nu, z)
+            ax.set_xlabel(r"$e$ (1)")
+            ax.set_ylabel(r"$\nu$ (1)")
+            ax.xaxis.set_major_locator(mpl.ticker.MaxNLocator(4))
+            style.title_panel(ax, _panel_title(ds, r, error, window), i, len(axes),
+                              fontsize=7.5)
+            capsized |= bool(np.any(~np.isfinite(z)))
             i += 1
+    cb = fig.colorbar(mesh, ax=axes, shrink=0.8, label="error (%)", extend="max")
+    cb.ax.tick_params(labelsize=7)
+    if capsized:
+        fig.legend(handles=[_capsized_patch()], loc="outside lower center")
     first = surfaces[ranges[0]]
     fig.suptitle(rf"$q_i = {qi:g}$, $a = {_amplitude(first, qi):g}$, "
                  rf"$(z_0, z_0') = ({first.attrs['z0']:g}, {first.attrs['dz0']:g})$, "
@@ -285,19 +316,15 @@ def contour_figure(surfaces: Mapping[str, xr.Dataset], qi: float, out, thesis_fi
     bounds = np.linspace(0.0, 100.0, levels)
     cmap = mpl.colormaps["gray"]
     norm = mpl.colors.BoundaryNorm(bounds, cmap.N, extend="max")
-    cs = None
+    cs, capsized = None, False
     i = 0
     for r in readings:
         for name in ranges:
             ax, ds = axes[i], surfaces[name]
             nu, e, z = _surface_values(ds, qi, r, error, window)
-            ax.set_facecolor("white")
-            bad = ~np.isfinite(z)
-            if bad.any():
-                ax.contourf(e, nu, bad.astype(float), levels=[0.5, 1.5], colors="none",
-                            hatches=["////"])
             cs = ax.contourf(e, nu, np.ma.masked_invalid(z), levels=bounds, cmap=cmap,
                              norm=norm, extend="max")
+            _capsized_cells(ax, e, nu, z)
             ax.contour(e, nu, np.ma.masked_invalid(z), levels=bounds[1:-1], colors="0.5",
                        linewidths=0.3)
             floor_var = f"floor_{error}_{window}"
@@ -308,14 +335,15 @@ def contour_figure(surfaces: Mapping[str, xr.Dataset], qi: float, out, thesis_fi
                         markeredgewidth=0.8, color=style.CYCLE[1], zorder=5)
             ax.set_xlabel(r"$e$ (1)")
             ax.set_ylabel(r"$\nu$ (1)")
-            ax.set_title(_panel_title(ds, r, error, window), fontsize=7.5)
-            style.panel_label(ax, i)
+            ax.xaxis.set_major_locator(mpl.ticker.MaxNLocator(4))
+            style.title_panel(ax, _panel_title(ds, r, error, window), i, len(axes),
+                              fontsize=7.5)
+            capsized |= bool(np.any(~np.isfinite(z)))
             i += 1
     cb = fig.colorbar(cs, ax=axes, shrink=0.8, label="error (%)", ticks=bounds[::2])
     cb.ax.tick_params(labelsize=7)
     first = surfaces[ranges[0]]
-    handles = [Patch(facecolor="white", edgecolor="0.3", hatch="////",
-                                 label="capsized (no error defined)"),
+    handles = [_capsized_patch()] * capsized + [
                Line2D([], [], linestyle="none", marker="x", markersize=4,
                                 color=style.CYCLE[1],
                                 label=f"R.K. vs Model 2 > {100 * floor_threshold:g} % (chaotic)")]

@@ -85,15 +85,18 @@ def _window(ds, i, show_s):
 
 def _panels(n, draw, titles, xlabel, ylabel, out, thesis, caption, ncols=2, notes=None,
             panel_aspect=0.62):
+    """The panel loop of this module: ``notes[k]`` (e.g. "capsized at t = 9.6 s")
+    becomes a second title line (a box would hide the record); "(a)" tags only on
+    figures of several panels."""
     fig, axes = style.panel_grid(n, ncols=ncols, panel_aspect=panel_aspect)
     for k, ax in enumerate(axes):
         draw(ax, k)
-        ax.set_title(titles[k])
+        title = titles[k]
+        if notes and notes[k]:
+            title = f"{title}\n{notes[k]}" if title else notes[k]
+        style.title_panel(ax, title, k, n)
         ax.set_xlabel(xlabel if isinstance(xlabel, str) else xlabel[k])
         ax.set_ylabel(ylabel if isinstance(ylabel, str) else ylabel[k])
-        style.panel_label(ax, k)
-        if notes and notes[k]:
-            _note(ax, notes[k])
     return style.save(fig, out, thesis, caption)
 
 
@@ -161,7 +164,8 @@ def phase_figure(ds: xr.Dataset, out, thesis: str, caption: str, show_s=None, ca
 def morlet_figure(ds: xr.Dataset, out, thesis: str, caption: str, dt: float = 0.02,
                   scales=(1, 128), show_s=None, cases=None):
     """Morlet scalograms |W(scale, t)| of the roll records (Fig. 5.20 (a)-(e)) and
-    the quasi-period of each scale (panel (f))."""
+    the quasi-period of each scale (panel (f)), the wave period dotted; the maps
+    share one colour scale, shown by a colour bar beside each."""
     cases = _cases(ds, cases)
     n = len(cases) + 1
     maps = []
@@ -169,6 +173,7 @@ def morlet_figure(ds: xr.Dataset, out, thesis: str, caption: str, dt: float = 0.
         ok = _window(ds, i, show_s)
         t = ds["t"].values[ok]
         maps.append(scalogram(t, ds["phi"].values[i][ok], dt, scales) if t.size > 16 else None)
+    vmax = max([float(np.nanmax(m[3])) for m in maps if m is not None] or [1.0])
 
     def draw(ax, k):
         if k == n - 1:
@@ -176,15 +181,19 @@ def morlet_figure(ds: xr.Dataset, out, thesis: str, caption: str, dt: float = 0.
             per = morlet_periods(sc, dt)
             ax.plot(sc, per, color=style.CYCLE[0])
             ax.set_xlim(sc[0], sc[-1])
-            ax.axhline(2 * math.pi / ds.attrs["wave_frequency"], color=style.REFERENCE_COLOUR,
-                       linestyle=":", linewidth=0.7)
+            wave = 2 * math.pi / ds.attrs["wave_frequency"]
+            ax.axhline(wave, color=style.REFERENCE_COLOUR, linestyle=":", linewidth=0.9,
+                       label=rf"wave period $2\pi/\omega$ = {wave:.2f} s")
+            ax.legend(loc="upper left", fontsize=7)
             return
         m = maps[k]
         if m is None:
             return
         tr, sc, per, mag = m
-        ax.pcolormesh(tr, sc, mag, shading="auto", cmap="viridis", rasterized=True)
+        mesh = ax.pcolormesh(tr, sc, mag, shading="auto", cmap="viridis", rasterized=True,
+                             vmin=0.0, vmax=vmax)
         ax.set_ylim(sc[0], sc[-1])
+        ax.figure.colorbar(mesh, ax=ax, label=r"$|W|$ (deg)", pad=0.02)
 
     titles = [case_title(ds, i) for i in cases] + ["quasi-period vs scale"]
     ylab = ["scale (samples)"] * (n - 1) + ["quasi-period (s)"]
@@ -285,7 +294,8 @@ def reduction_figure(predictions: Sequence[xr.Dataset], sensitivity: xr.Dataset 
                             marker="o", markersize=3, color=style.CYCLE[kk % len(style.CYCLE)],
                             label=(rf"{sc:g} $\eta$" if i == 0 else None))
         ax.axhline(0.0, color=style.REFERENCE_COLOUR, linewidth=0.6)
-        ax.legend(fontsize=6, loc="lower left" if k == 0 else "center left")
+        ax.legend(fontsize=6, loc="upper center", bbox_to_anchor=(0.5, -0.2),  # below the axes
+                  ncols=3)
 
     titles = ["calibrated wave amplitude (x, + at 100 %: capsized)",
               "" if sensitivity is None else
@@ -345,7 +355,7 @@ def restitution_figure(c1: float, c2: float, e_const: float, predictions: Sequen
         ax.plot(v, restitution_law(v, c1, c2), color="k",
                 label=rf"$e = \exp({c1:g}|\dot\phi_-| {c2:+g}\dot\phi_-^2)$")
         ax.axhline(e_const, color=style.REFERENCE_COLOUR, linestyle="--", linewidth=0.8,
-                   label=f"constant e = {e_const:g}")
+                   label=f"constant $e = {e_const:g}$")
         for j, ds in enumerate(predictions):
             for i in range(1, ds.sizes["case"]):
                 sp = ds["impact_speed"].values[i]

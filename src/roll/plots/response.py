@@ -95,7 +95,7 @@ def _capsized(ds: xr.Dataset) -> bool:
 
 def _default_label(ds: xr.Dataset) -> str:
     a = ds.attrs.get("a")
-    return f"a = {float(a):g}" if a is not None else str(ds.attrs.get("model", ""))
+    return f"$a = {float(a):g}$" if a is not None else str(ds.attrs.get("model", ""))
 
 
 def _labels(datasets: Sequence[xr.Dataset], labels: Sequence[str] | None) -> list[str]:
@@ -204,7 +204,9 @@ def draw_phase(ax, ds: xr.Dataset, t_window=None) -> None:
 
 def draw_poincare(ax, ds: xr.Dataset, t_window=None) -> None:
     """Scatter of the stroboscopic samples ``(q_strobe, dq_strobe)`` (all of them:
-    ``t_window`` is unused, the samples are already post-transient)."""
+    ``t_window`` is unused, the samples are already post-transient).  A map of one
+    point (a period-1 orbit) gets a fixed span of +-0.05 around it
+    (:func:`roll.plots.style.fixed_span`), not an axis offset."""
     del t_window
     q = np.asarray(ds["q_strobe"].values, dtype=float)
     dq = np.asarray(ds["dq_strobe"].values, dtype=float)
@@ -212,6 +214,8 @@ def draw_poincare(ax, ds: xr.Dataset, t_window=None) -> None:
     ax.plot(q[ok], dq[ok], linestyle="none", marker="o", markersize=1.5,
             markeredgewidth=0, color=style.CYCLE[0])
     _barrier_line(ax, ds, "v")
+    style.fixed_span(ax, "x", q[ok])
+    style.fixed_span(ax, "y", dq[ok])
 
 
 #: kind -> (drawer, x label, y label, column title of combined figures)
@@ -291,7 +295,8 @@ def combined_panels(datasets, labels, out, thesis_figure: str, caption: str,
                  layout="constrained")
     rows = fig.subfigures(len(datasets), 1, squeeze=False)[:, 0]
     for r, (sub, ds) in enumerate(zip(rows, datasets)):
-        head = f"({chr(ord('a') + r)}) {labels[r]}" + ("  [capsized]" if _capsized(ds) else "")
+        tag = f"({chr(ord('a') + r)}) " if len(datasets) > 1 else ""
+        head = tag + style.thesis_text(labels[r]) + ("  [capsized]" if _capsized(ds) else "")
         sub.suptitle(head, x=0.01, ha="left", fontsize=mpl.rcParams["axes.titlesize"])
         axes = sub.subplots(1, len(kinds), squeeze=False)[0]
         for c, (ax, kind) in enumerate(zip(axes, kinds)):

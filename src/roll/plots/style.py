@@ -3,11 +3,15 @@
 * :func:`apply` sets matplotlib rcParams for print-readable figures: 9 pt text
   (8 pt ticks and legends), thin lines, 200 dpi PNG, and the colour-blind-safe
   Okabe-Ito palette as the axes colour cycle.
+* :func:`thesis_text` writes model names and symbols as the thesis does ("Model 1",
+  "$\\nu = 0.88$"), :func:`fit_title` wraps a title to its panel, :func:`fixed_span`
+  gives an axis holding one value a readable span (no offset);
 * :func:`panel_grid` makes a page-width figure with a grid of panels and
   :func:`panel_label` writes the "(a)", "(b)", ... tags used in the thesis;
   :func:`panel_figure` is the panel loop every multi-panel figure shares.
-* :func:`save` writes the PNG atomically (:func:`roll.io.atomic_write`) with the
-  thesis figure number and caption in its metadata, then closes the figure.
+* :func:`save` checks the figure (:func:`roll.plots.quality.check_figure`), writes
+  the PNG atomically (:func:`roll.io.atomic_write`) with the thesis figure number
+  and caption in its metadata, then closes the figure.
 
 Figures are created with :class:`matplotlib.figure.Figure` directly rather than
 through :mod:`matplotlib.pyplot`, so they never touch a GUI backend (safe on
@@ -18,14 +22,19 @@ from __future__ import annotations
 
 import math
 import os
+import re
+import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
 import matplotlib as mpl
+import numpy as np
 from cycler import cycler
+from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from roll.io import atomic_write
+from roll.plots.quality import FigureCheckError, check_figure
 
 __all__ = [
     "OKABE_ITO",
@@ -38,8 +47,15 @@ __all__ = [
     "panel_grid",
     "panel_label",
     "corner_text",
+    "thesis_text",
+    "fit_title",
+    "title_panel",
+    "fixed_span",
     "panel_figure",
+    "legend_columns",
     "save",
+    "CHECK_ENV",
+    "FigureCheckError",
 ]
 
 #: Okabe & Ito (2008) colour-blind-safe palette, in its usual order:
@@ -65,6 +81,8 @@ LINESTYLES: list = ["-", "--", "-.", ":", (0, (5, 1)), (0, (3, 1, 1, 1, 1, 1)),
 FIG_WIDTH_IN = 6.5
 #: Resolution of saved PNG files.
 DPI = 200
+#: Environment variable: "1" makes :func:`save` refuse a figure that fails the check.
+CHECK_ENV = "ROLL_FIGURE_CHECK"
 #: Colour of reference lines (barrier, grazing level).
 REFERENCE_COLOUR = "#555555"
 
@@ -140,6 +158,9 @@ def panel_grid(n_panels: int, ncols: int = 2, *, width: float = FIG_WIDTH_IN,
     nrows = math.ceil(n_panels / ncols)
     height = nrows * (width / ncols) * panel_aspect + 0.25
     fig = Figure(figsize=(width, height), layout="constrained")
+    # constrained layout ignores the width of x tick labels: keep 0.06 in on the
+    # right for a last tick label at the edge of the last column
+    fig.get_layout_engine().set(rect=(0.0, 0.0, 1.0 - 0.06 / width, 1.0))
     grid = fig.subplots(nrows, ncols, squeeze=False)
     cells = [ax for row in grid for ax in row]
     for ax in cells[n_panels:]:
@@ -169,36 +190,164 @@ def corner_text(ax, text: str, corner: str) -> None:
                   "edgecolor": "0.6", "linewidth": 0.5, "alpha": 0.9})
 
 
+#: Code ids of the models -> their names in the thesis's figures.
+MODEL_NAMES = {"model1": "Model 1", "model2": "Model 2", "rk": "R.K.", "RK": "R.K.",
+               "eqdamp": "equivalent damping"}
+_MATH_SPLIT = re.compile(r"((?<!\\)\$.*?(?<!\\)\$)")
+_NUM = r"[-+\u2212]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
+_PLAIN_RULES = [
+    (re.compile(r"(?<![\w.])(model1|model2|eqdamp|rk|RK)(?![\w])"),
+     lambda m: MODEL_NAMES[m.group(1)]),
+    (re.compile(rf"(?<![\w\\])(?:nu|\u03bd)\s*=\s*({_NUM})"), lambda m: rf"$\nu = {m.group(1)}$"),
+    (re.compile(rf"(?<![\w\\])([ae])\s*=\s*({_NUM})"),
+     lambda m: f"${m.group(1)} = {m.group(2)}$"),
+    (re.compile(r"(?<![\w\\])S_f(?![\w])"), lambda m: "$S_f$"),
+    (re.compile(r"(?<![\w\\])(?:nu|\u03bd)(?![\w])"), lambda m: r"$\nu$"),
+]
+
+
+def thesis_text(text: str) -> str:
+    """``text`` with model code ids replaced by their names (:data:`MODEL_NAMES`)
+    and the thesis symbols outside math text written as math: "nu = 0.88" and
+    "ν = 0.88" -> "$\\nu = 0.88$", "e = 0.8" -> "$e = 0.8$", "S_f" -> "$S_f$".
+    Math segments (``$...$``) are left alone."""
+    parts = _MATH_SPLIT.split(str(text))
+    for k in range(0, len(parts), 2):  # even entries: outside math
+        for pattern, repl in _PLAIN_RULES:
+            parts[k] = pattern.sub(repl, parts[k])
+    return "".join(parts)
+
+
+def _split_points(line: str, marks: str = ",;") -> list[str]:
+    """``line`` cut after each of ``marks`` followed by a space ("" : at every
+    space), outside math (pieces keep their mark)."""
+    pieces, depth, start = [], False, 0
+    for i, ch in enumerate(line):
+        if ch == "$" and (i == 0 or line[i - 1] != "\\"):
+            depth = not depth
+        elif not depth and line[i + 1:i + 2] == " " and (ch in marks if marks else True):
+            pieces.append(line[start:i + 1])
+            start = i + 2
+    pieces.append(line[start:])
+    return [p for p in pieces if p]
+
+
+def fit_title(ax, text: str, width_in: float | None = None, **kw) -> None:
+    """Set ``text`` as the title of ``ax``, each line wrapped (after ", " or "; ",
+    never inside math) so that it is at most ``width_in`` inches wide (default:
+    the width of one panel cell of the axes' grid, less 0.35 in of tick labels)."""
+    fig = ax.get_figure(root=True)
+    if width_in is None:
+        width_in = _cell_width_in(ax)
+    if not hasattr(fig.canvas, "get_renderer"):
+        FigureCanvasAgg(fig)
+    renderer = fig.canvas.get_renderer()
+    title = ax.set_title("", **kw)
+    limit = width_in * fig.dpi
+
+    def width(s):
+        title.set_text(s)
+        return title.get_window_extent(renderer).width
+
+    lines = []
+    for line in str(text).split("\n"):
+        current = ""
+        pieces = _split_points(line)
+        if width(line) > limit and any(width(p) > limit for p in pieces):
+            pieces = _split_points(line, "")  # a piece too wide alone: cut between words
+        for piece in pieces:
+            trial = f"{current} {piece}" if current else piece
+            if current and width(trial) > limit:
+                lines.append(current)
+                current = piece
+            else:
+                current = trial
+        lines.append(current)
+    title.set_text("\n".join(lines))
+
+
+def _cell_width_in(ax) -> float:
+    fig = ax.get_figure(root=True)
+    spec = ax.get_subplotspec()
+    ncols = spec.get_gridspec().ncols if spec is not None else 1
+    return fig.get_figwidth() / ncols - 0.35
+
+
+def title_panel(ax, title: str, i: int, n: int, **kw) -> None:
+    """Title of panel ``i`` of ``n``: :func:`thesis_text`, wrapped by :func:`fit_title`,
+    and for ``n > 1`` the "(a)" tag - bold at the top-left corner
+    (:func:`panel_label`) when the one-line title leaves room for it, else written
+    at the start of the title (so tag and title never overlap).  ``kw`` go to
+    ``ax.set_title`` (e.g. ``fontsize``)."""
+    title = thesis_text(title)
+    fit_title(ax, title, **kw)
+    if n <= 1:
+        return
+    fig = ax.get_figure(root=True)
+    text_w = ax.title.get_window_extent(fig.canvas.get_renderer()).width / fig.dpi
+    room = 0.5 * (_cell_width_in(ax) - 0.1 - text_w)  # free width left of the title
+    if "\n" in ax.get_title() or room < 0.32:
+        fit_title(ax, f"({chr(ord('a') + i)}) {title}", **kw)
+    else:
+        panel_label(ax, i)
+
+
+def fixed_span(ax, axis: str, values, half: float = 0.05) -> None:
+    """If the finite ``values`` drawn on ``axis`` ("x" or "y") of ``ax`` span less
+    than 1e-6 of their size (one point, e.g. a period-1 Poincare map), show them
+    in ``centre +- half`` instead of the autoscaled sliver that needs an offset."""
+    v = np.asarray(values, dtype=float)
+    v = v[np.isfinite(v)]
+    if v.size == 0:
+        return
+    centre = 0.5 * (v.min() + v.max())
+    if v.max() - v.min() <= 1e-6 * max(1.0, abs(centre)):
+        lo, hi = getattr(ax, f"get_{axis}lim")()
+        lo, hi = min(lo, centre - half), max(hi, centre + half)
+        if hi - lo > 1e-6 * max(1.0, abs(centre)) and (hi - lo) < 10 * half:
+            getattr(ax, f"set_{axis}lim")(lo, hi)
+        else:
+            getattr(ax, f"set_{axis}lim")(centre - half, centre + half)
+
+
 def panel_figure(n: int, draw: Callable[[object, int], None], *, titles: Sequence[str],
                  xlabel: str, ylabel: str | Sequence[str], out, thesis_figure: str,
                  caption: str, ncols: int = 2, texts: Sequence[str | None] | None = None,
                  flags: Sequence[str | None] | None = None, legend=None):
     """The common panel loop of every multi-panel figure of :mod:`roll.plots`.
 
-    ``draw(ax, i)`` fills panel ``i``; this function then adds its title, axis
-    labels, "(a)" tag, an optional ``flags[i]`` note (upper right, e.g.
-    "capsized") and ``texts[i]`` box (lower right), an optional figure legend
+    ``draw(ax, i)`` fills panel ``i``; this function then adds its title (through
+    :func:`thesis_text`, wrapped to the panel by :func:`fit_title`), axis labels,
+    the "(a)" tag when there is more than one panel, an optional ``flags[i]``
+    (e.g. "capsized", in brackets after the title) and ``texts[i]`` (a last title
+    line: notes never sit on the data), an optional figure legend
     ``legend=(handles, labels)`` below the panels, and saves the figure.
     """
     fig, axes = panel_grid(n, ncols=ncols)
     ylabels = [ylabel] * n if isinstance(ylabel, str) else list(ylabel)
     for i, ax in enumerate(axes):
         draw(ax, i)
-        if "\n" in titles[i]:  # a two-line title carries its own "(a)" tag
-            ax.set_title(f"({chr(ord('a') + i)}) {titles[i]}")
-        else:
-            ax.set_title(titles[i])
-            panel_label(ax, i)
+        title = titles[i]
+        if flags and flags[i]:
+            title += f"  [{flags[i]}]"
+        if texts and texts[i]:
+            title += "\n" + texts[i]
+        title_panel(ax, title, i, n)
         ax.set_xlabel(xlabel)
         ax.set_ylabel(ylabels[i])
-        if flags and flags[i]:
-            corner_text(ax, flags[i], "upper")
-        if texts and texts[i]:
-            corner_text(ax, texts[i], "lower")
     if legend is not None:
         handles, labels = legend
-        fig.legend(handles, labels, loc="outside lower center", ncols=min(len(labels), 4))
+        labels = [thesis_text(lab) for lab in labels]
+        fig.legend(handles, labels, loc="outside lower center", ncols=legend_columns(labels))
     return save(fig, out, thesis_figure, caption)
+
+
+def legend_columns(labels: Sequence[str], width: float = FIG_WIDTH_IN) -> int:
+    """Columns of a page-width legend below the panels: as many as fit ``width``
+    inches at about 0.055 in per character (math markup not counted), at most 4."""
+    longest = max((len(re.sub(r"[\\${}_^]|\\[a-zA-Z]+", "", str(s))) for s in labels), default=1)
+    fit = int(width // (0.055 * longest + 0.45))
+    return max(1, min(len(labels), 4, fit))
 
 
 def _close(fig: Figure) -> None:
@@ -222,7 +371,14 @@ def _metadata(fmt: str, thesis_figure: str, caption: str) -> dict:
 
 
 def save(fig: Figure, path: str | os.PathLike, thesis_figure: str, caption: str) -> Path:
-    """Write ``fig`` atomically to ``path`` with thesis metadata, then close it.
+    """Check ``fig``, write it atomically to ``path`` with thesis metadata, close it.
+
+    The figure is first checked with :func:`roll.plots.quality.check_figure`.
+    With the environment variable ``ROLL_FIGURE_CHECK=1`` a failing figure is not
+    written: :class:`~roll.plots.quality.FigureCheckError` is raised, one line per
+    problem, each naming ``path``.  Otherwise the same lines go to stderr (the job
+    log of a workflow rule) as warnings and the figure is written.  A figure
+    that passes leaves the line "figure check passed: <path>" on stderr.
 
     The PNG gets ``{"Title": "Fig. <thesis_figure>", "Description": caption,
     "Software": "roll"}`` as text chunks (PDF/SVG get the equivalent keys).
@@ -233,6 +389,13 @@ def save(fig: Figure, path: str | os.PathLike, thesis_figure: str, caption: str)
     fmt = path.suffix.lstrip(".").lower() or "png"
     try:
         metadata = _metadata(fmt, str(thesis_figure), str(caption))
+        problems = [f"{path}: {p}" for p in check_figure(fig, dpi=DPI)]
+        if problems and os.environ.get(CHECK_ENV) == "1":
+            raise FigureCheckError("\n".join(problems))
+        for line in problems:
+            print(f"figure check warning: {line}", file=sys.stderr)
+        if not problems:
+            print(f"figure check passed: {path}", file=sys.stderr)
         atomic_write(path, lambda tmp: fig.savefig(tmp, format=fmt, dpi=DPI, metadata=metadata))
     finally:
         _close(fig)

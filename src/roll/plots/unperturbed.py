@@ -68,14 +68,14 @@ def fig3_02(z, restoring, potential, qi: float, out, caption: str,
     ax_a.plot(z, restoring, color=style.CYCLE[0], label=rf"$q_i = {qi:g}$")
     _reference_lines(ax_a, x=0.0, y=0.0, linestyle=":")
     ax_a.set_ylabel(r"$\Gamma(z)$ (1)")
-    ax_a.legend(loc="lower right")
 
     ax_b.plot(z, potential, color=style.CYCLE[0])
     _reference_lines(ax_b, x=0.0, linestyle=":")
     _reference_lines(ax_b, y=grazing_level,
                      label=rf"$H_{{\max}} = \Pi(0) = {grazing_level:.7g}$")
     ax_b.set_ylabel(r"$\Pi(z)$ (1)")
-    ax_b.legend(loc="lower right")
+    handles = ax_a.get_legend_handles_labels()[0] + ax_b.get_legend_handles_labels()[0]
+    fig.legend(handles=handles, loc="outside lower center", ncols=2)  # off the curves
 
     for i, ax in enumerate((ax_a, ax_b)):
         ax.set_xlabel(Z_LABEL)
