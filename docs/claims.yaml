@@ -1873,3 +1873,1027 @@ claims:
     grazing-orbit domain) or it does not
   evidence: results/tables/regimes.csv lists the regimes found in the sample; the default sample is small
     (config bifurcation), the paper config uses 32 initial conditions per amplitude
+- id: ch3_restoring_zero
+  section: '3.3'
+  figure: 3.2(a)
+  words: the restoring moment vanishes at z = 0.4 (q_i = -0.4, C3 = -1.1, C5 = 0.1)
+  thesis_value: 0.0
+  compute:
+    function: zhuravlev_restoring
+    z: 0.4
+    qi: -0.4
+    c3: -1.1
+    c5: 0.1
+  tolerance: 1.0e-12
+  tolerance_reason: 'exact: Gamma(0.4) = R(0) = 0 for q = |z| + q_i (rounding only)'
+  evidence: with the literal eq. 3.4, q = |z| - q_i, Gamma(0.4) = 0.269568; only q = |z| + q_i fits
+  errata: '1'
+- id: ch3_potential_minimum
+  section: '3.3'
+  figure: 3.2(b)
+  words: the lower limit, q_i, is chosen such that at q_i the potential energy is minimum (Pi(q_i) = 0)
+  thesis_value: 0.0
+  compute:
+    function: zhuravlev_potential
+    z: -0.4
+    qi: -0.4
+    c3: -1.1
+    c5: 0.1
+  tolerance: 1.0e-12
+  tolerance_reason: 'exact: Pi(z) = V(|z| + q_i) = V(0) = 0 at |z| = -q_i'
+  errata: '1'
+- id: ch3_orbit_h0.11
+  section: '3.3'
+  figure: '3.3'
+  words: phase portrait for H = 0.11 (impact orbit)
+  thesis_value: impact
+  compute:
+    function: unperturbed_orbit
+    H: 0.11
+    qi: -0.4
+    c3: -1.1
+    c5: 0.1
+  tolerance: 0
+  tolerance_reason: the kind follows from H against H_g and V(q_c); no numerical error
+- id: ch3_orbit_h0.03
+  section: '3.3'
+  figure: '3.3'
+  words: phase portrait for H = 0.03 (periodic oscillation)
+  thesis_value: periodic
+  compute:
+    function: unperturbed_orbit
+    H: 0.03
+    qi: -0.4
+    c3: -1.1
+    c5: 0.1
+  tolerance: 0
+  tolerance_reason: the kind follows from H against H_g and V(q_c); no numerical error
+- id: ch3_escape_energy
+  section: '3.3'
+  figure: '3.3'
+  words: 'If z0''^2/2 > 0.0730283 ... the motion is unbounded and the ship will acquire a rollover motion (and:
+    Pi(z) < 0.0730283 for the entire range of the ship motion before capsizing)'
+  thesis_value: 0.0730283
+  compute:
+    function: escape_energy
+    c3: -1.1
+    c5: 0.1
+  tolerance: 5.0e-08
+  tolerance_reason: seven significant digits printed
+  evidence: the energy above which the unperturbed motion is unbounded is V(q_c) = V(1); between H_g = 0.0730283
+    and V(1) the orbit impacts and stays bounded (Fig. 3.3's H = 0.11 'impact orbit', claim ch3_orbit_h0.11);
+    H_g is the grazing energy
+  errata: '3'
+- id: ch3_sf_nu0.88_a0.04
+  section: 3.4.1.1
+  figure: 3.9(a)
+  words: 'nu = 0.88, a = 0.04: the entire domain bounded by the grazing orbit experiences bounded oscillations'
+  thesis_value: 1.0
+  compute:
+    function: stability_fraction_at
+    dataset: results/basins/elastic_nu0.88_e1.nc
+    a: 0.04
+  tolerance: 0.0
+  tolerance_reason: the statement is S_f = 1 exactly
+- id: ch3_eroded_nu0.88_a0.096
+  section: 3.4.1.1
+  figure: 3.9(b)
+  words: 'nu = 0.88: for a = 0.096 the domain is eroded by empty space for ship capsizing'
+  thesis_value: true
+  compute:
+    function: sf_eroded
+    dataset: results/basins/elastic_nu0.88_e1.nc
+    a: 0.096
+  tolerance: 0
+  tolerance_reason: the statement is S_f < 1
+- id: ch3_erosion_grows_nu0.88
+  section: 3.4.1.1
+  figure: 3.9(b)-(f)
+  words: 'nu = 0.88: by increasing the excitation amplitude, the eroded area representing the rollover motion
+    increases as shown in Figures 3.9 (c) through (f) (a = 0.096, 0.1, 0.112, 0.116, 0.12)'
+  thesis_value: true
+  compute:
+    function: sf_sequence
+    relation: '>'
+    points:
+    - dataset: results/basins/elastic_nu0.88_e1.nc
+      a: 0.096
+    - dataset: results/basins/elastic_nu0.88_e1.nc
+      a: 0.1
+    - dataset: results/basins/elastic_nu0.88_e1.nc
+      a: 0.112
+    - dataset: results/basins/elastic_nu0.88_e1.nc
+      a: 0.116
+    - dataset: results/basins/elastic_nu0.88_e1.nc
+      a: 0.12
+  tolerance: 0
+  tolerance_reason: 'an ordering of the panels'' S_f: strictly decreasing (the eroded area increases)'
+- id: ch3_sf_nu0.94_a0.04
+  section: 3.4.1.2
+  figure: 3.15(a)
+  words: 'nu = 0.94, a = 0.04: the entire domain bounded by the grazing orbit experiences bounded oscillations'
+  thesis_value: 1.0
+  compute:
+    function: stability_fraction_at
+    dataset: results/basins/elastic_nu0.94_e1.nc
+    a: 0.04
+  tolerance: 0.0
+  tolerance_reason: the statement is S_f = 1 exactly
+- id: ch3_eroded_nu0.94_a0.072
+  section: 3.4.1.2
+  figure: 3.15(b)
+  words: 'nu = 0.94: for a = 0.072 the domain is eroded by empty space representing rollover motion'
+  thesis_value: true
+  compute:
+    function: sf_eroded
+    dataset: results/basins/elastic_nu0.94_e1.nc
+    a: 0.072
+  tolerance: 0
+  tolerance_reason: the statement is S_f < 1
+- id: ch3_erosion_grows_nu0.94
+  section: 3.4.1.2
+  figure: 3.15(b)-(f)
+  words: 'nu = 0.94: by increasing the excitation amplitude, the eroded area representing the unsafe motion
+    increases as shown in Figures 3.15 (c) through 3.15 (f) (a = 0.072, 0.08, 0.088, 0.096, 0.104)'
+  thesis_value: true
+  compute:
+    function: sf_sequence
+    relation: '>'
+    points:
+    - dataset: results/basins/elastic_nu0.94_e1.nc
+      a: 0.072
+    - dataset: results/basins/elastic_nu0.94_e1.nc
+      a: 0.08
+    - dataset: results/basins/elastic_nu0.94_e1.nc
+      a: 0.088
+    - dataset: results/basins/elastic_nu0.94_e1.nc
+      a: 0.096
+    - dataset: results/basins/elastic_nu0.94_e1.nc
+      a: 0.104
+  tolerance: 0
+  tolerance_reason: 'an ordering of the panels'' S_f: strictly decreasing (the eroded area increases)'
+- id: ch3_sf_nu1.2_a0.04
+  section: 3.4.1.3
+  figure: 3.21(a)
+  words: 'nu = 1.2, a = 0.04: the entire domain bounded by the grazing orbit experiences bounded oscillations'
+  thesis_value: 1.0
+  compute:
+    function: stability_fraction_at
+    dataset: results/basins/elastic_nu1.2_e1.nc
+    a: 0.04
+  tolerance: 0.0
+  tolerance_reason: the statement is S_f = 1 exactly
+- id: ch3_eroded_nu1.2_a0.056
+  section: 3.4.1.3
+  figure: 3.21(b)
+  words: 'nu = 1.2: for a = 0.056 the domain is eroded by empty space for rollover motion'
+  thesis_value: true
+  compute:
+    function: sf_eroded
+    dataset: results/basins/elastic_nu1.2_e1.nc
+    a: 0.056
+  tolerance: 0
+  tolerance_reason: the statement is S_f < 1
+- id: ch3_erosion_grows_nu1.2
+  section: 3.4.1.3
+  figure: 3.21(b)-(f)
+  words: 'nu = 1.2: by increasing the excitation amplitude, the eroded area representing the rollover motion
+    increases as shown in Figures 3.21(c) through 3.21(f) (a = 0.056, 0.064, 0.08, 0.104, 0.12)'
+  thesis_value: true
+  compute:
+    function: sf_sequence
+    relation: '>'
+    points:
+    - dataset: results/basins/elastic_nu1.2_e1.nc
+      a: 0.056
+    - dataset: results/basins/elastic_nu1.2_e1.nc
+      a: 0.064
+    - dataset: results/basins/elastic_nu1.2_e1.nc
+      a: 0.08
+    - dataset: results/basins/elastic_nu1.2_e1.nc
+      a: 0.104
+    - dataset: results/basins/elastic_nu1.2_e1.nc
+      a: 0.12
+  tolerance: 0
+  tolerance_reason: 'an ordering of the panels'' S_f: strictly decreasing (the eroded area increases)'
+- id: ch3_eroded_nu0.92_a0.08
+  section: 3.4.2
+  figure: 3.24(b)
+  words: 'a = 0.08: as the excitation frequency gradually increases and for v = 0.92 the region is eroded by
+    regions of rollover motion'
+  thesis_value: true
+  compute:
+    function: sf_eroded
+    dataset: results/basins/elastic_nu0.92_e1.nc
+    a: 0.08
+  tolerance: 0
+  tolerance_reason: the statement is S_f < 1
+- id: ch3_erosion_grows_to_nu1.12
+  section: 3.4.2
+  figure: 3.24(b)-(e)
+  words: 'a = 0.08: as the excitation frequency increases and up to v = 1.12, the eroded area representing
+    the unsafe motion increases (nu = 0.92, 0.96, 1.0, 1.12)'
+  thesis_value: true
+  compute:
+    function: sf_sequence
+    relation: '>'
+    points:
+    - dataset: results/basins/elastic_nu0.92_e1.nc
+      a: 0.08
+    - dataset: results/basins/elastic_nu0.96_e1.nc
+      a: 0.08
+    - dataset: results/basins/elastic_nu1_e1.nc
+      a: 0.08
+    - dataset: results/basins/elastic_nu1.12_e1.nc
+      a: 0.08
+  tolerance: 0
+  tolerance_reason: 'an ordering of the panels'' S_f: strictly decreasing'
+- id: ch3_erosion_shrinks_from_nu1.12
+  section: 3.4.2
+  figure: 3.24(e)-(h)
+  words: 'a = 0.08: for excitation frequency v >= 1.12 the area belongs to rollover motion decreases until
+    v = 1.4 at which the entire domain belongs to bounded motion (nu = 1.12, 1.2, 1.28, 1.4)'
+  thesis_value: true
+  compute:
+    function: sf_sequence
+    relation: <
+    points:
+    - dataset: results/basins/elastic_nu1.12_e1.nc
+      a: 0.08
+    - dataset: results/basins/elastic_nu1.2_e1.nc
+      a: 0.08
+    - dataset: results/basins/elastic_nu1.28_e1.nc
+      a: 0.08
+    - dataset: results/basins/elastic_nu1.4_e1.nc
+      a: 0.08
+  tolerance: 0
+  tolerance_reason: 'an ordering of the panels'' S_f: strictly increasing'
+- id: ch3_capsize_band_low_a0.08
+  section: 3.4.2
+  figure: '3.25'
+  words: 'a = 0.08: ship capsizing occurs for a certain excitation frequency range which is close to resonance
+    (lower end: bounded at v = 0.6, eroded at v = 0.92, Fig. 3.24)'
+  thesis_value: 0.76
+  compute:
+    function: band_edge
+    dataset: results/bifurcation/fig3_25.nc
+    variable: rollover_fraction
+    coord: nu
+    where: positive
+    edge: low
+  tolerance: 0.16
+  tolerance_reason: 'the text puts the lower end between the panels nu = 0.6 (safe) and nu = 0.92 (eroded):
+    0.76 +- 0.16'
+  evidence: the diagram samples n_ic initial conditions of the grazing-orbit domain per nu (config bifurcation);
+    a capsizing fraction smaller than 1/n_ic can be missed there while the basins of Fig. 3.24 resolve it (ch3_eroded_nu0.92_a0.08)
+- id: ch3_capsize_band_high_a0.08
+  section: 3.4.2
+  figure: '3.25'
+  words: 'a = 0.08: ship capsizing occurs for a certain excitation frequency range which is close to resonance
+    (upper end: eroded at v = 1.28, all bounded at v = 1.4, Fig. 3.24)'
+  thesis_value: 1.34
+  compute:
+    function: band_edge
+    dataset: results/bifurcation/fig3_25.nc
+    variable: rollover_fraction
+    coord: nu
+    where: positive
+    edge: high
+  tolerance: 0.06
+  tolerance_reason: 'the text puts the upper end between the panels nu = 1.28 (eroded) and nu = 1.4 (safe):
+    1.34 +- 0.06'
+  evidence: the diagram samples n_ic initial conditions of the grazing-orbit domain per nu (config bifurcation);
+    a capsizing fraction smaller than 1/n_ic can be missed there while the basins of Fig. 3.24 resolve it (ch3_eroded_nu0.92_a0.08)
+- id: ch3_sf_drop_width_nu0.88
+  section: 3.4.1.4
+  figure: '3.23'
+  words: 'nu = 0.88: S_f falls from 1 (erosion from a = 0.084) to 0 (a = 0.132) over 0.048 in a (the steepness
+    of the decreasing S_f curve)'
+  thesis_value: 0.048
+  compute:
+    function: erosion_width
+    dataset: results/sf/elastic_nu0.88_e1.nc
+  tolerance: 0.008
+  tolerance_reason: 'the sum of the two thresholds'' tolerances (0.004 each: half the thesis''s a-step plus
+    half of ours)'
+  evidence: the same thresholds as onset_elastic_* and full_elastic_*
+  errata: '18'
+- id: ch3_sf_drop_width_nu0.94
+  section: 3.4.1.4
+  figure: '3.23'
+  words: 'nu = 0.94: S_f falls from 1 (erosion from a = 0.064) to 0 (a = 0.192) over 0.128 in a (the steepness
+    of the decreasing S_f curve)'
+  thesis_value: 0.128
+  compute:
+    function: erosion_width
+    dataset: results/sf/elastic_nu0.94_e1.nc
+  tolerance: 0.008
+  tolerance_reason: 'the sum of the two thresholds'' tolerances (0.004 each: half the thesis''s a-step plus
+    half of ours)'
+  evidence: the same thresholds as onset_elastic_* and full_elastic_*
+  errata: '18'
+- id: ch3_sf_drop_width_nu1.2
+  section: 3.4.1.4
+  figure: '3.23'
+  words: 'nu = 1.2: S_f falls from 1 (erosion from a = 0.044) to 0 (a = 0.16) over 0.116 in a (the steepness
+    of the decreasing S_f curve)'
+  thesis_value: 0.116
+  compute:
+    function: erosion_width
+    dataset: results/sf/elastic_nu1.2_e1.nc
+  tolerance: 0.008
+  tolerance_reason: 'the sum of the two thresholds'' tolerances (0.004 each: half the thesis''s a-step plus
+    half of ours)'
+  evidence: the same thresholds as onset_elastic_* and full_elastic_*
+  errata: '18'
+- id: ch3_sf_less_steep_with_nu
+  section: 3.4.1.4
+  figure: '3.23'
+  words: the decreasing curve of the stability fraction becomes progressively less steep when the excitation
+    frequency increases above the resonant frequency (nu = 0.88, 0.94, 1.2)
+  thesis_value: true
+  compute:
+    function: ordered
+    relation: <
+    claims:
+    - ch3_sf_drop_width_nu0.88
+    - ch3_sf_drop_width_nu0.94
+    - ch3_sf_drop_width_nu1.2
+  tolerance: 0
+  tolerance_reason: 'an ordering of the widths of the S_f drop: a wider drop is a less steep curve'
+  evidence: 'the thesis''s own thresholds give widths 0.048, 0.128, 0.116: the curve at nu = 1.2 is steeper
+    than at 0.94 by them, so the statement needs a steepness the thesis does not define'
+  errata: '19'
+- id: ch3_sf_decreases_nu0.88
+  section: '3.5'
+  figure: '3.23'
+  words: 'nu = 0.88: as the excitation amplitude increases the stability fraction decreases until it reaches
+    zero'
+  thesis_value: true
+  compute:
+    function: sf_nonincreasing
+    dataset: results/sf/elastic_nu0.88_e1.nc
+  tolerance: 0
+  tolerance_reason: the statement admits no rise of S_f with a; a rise on the grid is reported with its size
+  evidence: S_f is estimated on a grid of initial conditions after the configured number of periods; S_f still
+    falls with N (results/figures/extra_basin_convergence.png)
+- id: ch3_sf_decreases_nu0.94
+  section: '3.5'
+  figure: '3.23'
+  words: 'nu = 0.94: as the excitation amplitude increases the stability fraction decreases until it reaches
+    zero'
+  thesis_value: true
+  compute:
+    function: sf_nonincreasing
+    dataset: results/sf/elastic_nu0.94_e1.nc
+  tolerance: 0
+  tolerance_reason: the statement admits no rise of S_f with a; a rise on the grid is reported with its size
+  evidence: S_f is estimated on a grid of initial conditions after the configured number of periods; S_f still
+    falls with N (results/figures/extra_basin_convergence.png)
+- id: ch3_sf_decreases_nu1.2
+  section: '3.5'
+  figure: '3.23'
+  words: 'nu = 1.2: as the excitation amplitude increases the stability fraction decreases until it reaches
+    zero'
+  thesis_value: true
+  compute:
+    function: sf_nonincreasing
+    dataset: results/sf/elastic_nu1.2_e1.nc
+  tolerance: 0
+  tolerance_reason: the statement admits no rise of S_f with a; a rise on the grid is reported with its size
+  evidence: S_f is estimated on a grid of initial conditions after the configured number of periods; S_f still
+    falls with N (results/figures/extra_basin_convergence.png)
+- id: ch3_capsize_band_widens
+  section: '3.5'
+  figure: '4.31'
+  words: the excitation frequency range leading to ship capsizing enlarges as the excitation amplitude increases
+    (elastic impact)
+  thesis_value: true
+  compute:
+    function: band_widens
+    dataset: results/maps/elastic_e1.nc
+    coord: nu
+    along: a
+  tolerance: 0
+  tolerance_reason: 'an ordering: the nu-range with S_f < 1 never shrinks as a grows, and grows'
+  evidence: read from the elastic integrity chart S_f(nu, a) behind Fig. 4.31 (config basins.map); chapter
+    3 shows only a = 0.08 (Figs. 3.24, 3.25)
+- id: ch5_omega_n_roll
+  section: 5.2.2
+  words: The natural frequency of the model is estimated to be omega_n = 2 pi / T = 4.83 rad/s
+  thesis_value: 4.83
+  compute:
+    function: table_value
+    table: results/tables/experiment_identification.csv
+    row:
+      quantity: natural frequency (roll period)
+    column: computed
+  tolerance: 0.005
+  tolerance_reason: half the last digit printed
+  evidence: 2 pi / 1.30111 s; Sec. 5.5.1.1 identifies omega_n = 4.2 rad/s for the same model (exp_omega_exp),
+    which the simulations use
+  errata: '24'
+- id: ch5_pendulum_period
+  section: 5.2.3
+  words: The recorded time periods are 3.24 s, 3.18 s, and 3.19 s. The average time period for one oscillation
+    is taken as T = 0.8 s
+  thesis_value: 0.8
+  compute:
+    function: table_value
+    table: results/tables/experiment_identification.csv
+    row:
+      quantity: pendulum period
+    column: computed
+  tolerance: 0.05
+  tolerance_reason: half the last digit printed
+  evidence: four oscillations per timing give 0.8008 s; the five the text also names give 0.6407 s (alternative
+    column), for which eq. 5.7 has no real root
+  errata: '23'
+- id: ch5_omega_nD
+  section: 5.2.3
+  words: the natural frequency of roll about axis passes through point D is omega_nD = 2 pi / T = 7.85 rad/s
+  thesis_value: 7.85
+  compute:
+    function: table_value
+    table: results/tables/experiment_identification.csv
+    row:
+      quantity: pendulum frequency
+    column: computed
+  tolerance: 0.005
+  tolerance_reason: half the last digit printed
+  evidence: see the alternative column of results/tables/experiment_identification.csv
+  errata: '23'
+- id: ch5_slosh_first_mode
+  section: '5.3'
+  words: The first natural frequency of the free surface for water depth H = 0.89 m is estimated to be omega_1
+    = 4.4 rad/s (as the first sloshing mode of the 3.05 m tank)
+  thesis_value: 4.4
+  compute:
+    function: table_value
+    table: results/tables/experiment_identification.csv
+    row:
+      quantity: first sloshing frequency, standing wave
+    column: computed
+  tolerance: 0.05
+  tolerance_reason: half the last digit printed
+  evidence: eq. 5.9 as printed (k = 2 m pi / L) gives 4.38 rad/s (exp_slosh); the standing-wave wavenumbers
+    m pi / L of a tank of length L make 4.4 rad/s the second mode
+  errata: '25'
+- id: ch5_wave_frequency_N2.4
+  section: '5.4'
+  figure: 5.12(c)
+  words: 'N_m = 2.4 rad/s: The first frequency is 4.8 rad/s, which is twice the motor speed'
+  thesis_value: 4.8
+  compute:
+    function: table_value
+    table: results/tables/experiment_predictions.csv
+    row:
+      motor_speed_rad_s: '2.4'
+      barrier_deg: ''
+      restitution: constant
+    column: wave_frequency_rad_s
+  tolerance: 0.05
+  tolerance_reason: half the last digit printed
+  evidence: 'roll drives the waves at twice the motor speed, the thesis''s own observation: this checks the
+    frequency the predictions use, not a measured spectrum (the wave records are not available)'
+  errata: '26'
+- id: ch5_wave_frequency_N2.8
+  section: '5.4'
+  figure: 5.16(c)
+  words: 'N_m = 2.8 rad/s: The principle frequency of waves is 5.6 rad/s, which is twice the motor speed'
+  thesis_value: 5.6
+  compute:
+    function: table_value
+    table: results/tables/experiment_predictions.csv
+    row:
+      motor_speed_rad_s: '2.8'
+      barrier_deg: ''
+      restitution: constant
+    column: wave_frequency_rad_s
+  tolerance: 0.05
+  tolerance_reason: half the last digit printed
+  evidence: 'roll drives the waves at twice the motor speed, the thesis''s own observation: this checks the
+    frequency the predictions use, not a measured spectrum (the wave records are not available)'
+  errata: '26'
+- id: ch5_wave_frequency_N2.2
+  section: '5.4'
+  figure: 5.21(c)
+  words: 'N_m = 2.2 rad/s: The principle frequency of waves is 4.4 rad/s, which is twice the motor speed'
+  thesis_value: 4.4
+  compute:
+    function: table_value
+    table: results/tables/experiment_predictions.csv
+    row:
+      motor_speed_rad_s: '2.2'
+      barrier_deg: ''
+      restitution: constant
+    column: wave_frequency_rad_s
+  tolerance: 0.05
+  tolerance_reason: half the last digit printed
+  evidence: 'roll drives the waves at twice the motor speed, the thesis''s own observation: this checks the
+    frequency the predictions use, not a measured spectrum (the wave records are not available)'
+  errata: '26'
+- id: ch5_free_min
+  section: '5.4'
+  figure: 5.13(a)
+  words: 'free response at motor speed 2.4 rad/s: the roll angle varies between -54 deg to 58 deg (minimum)'
+  thesis_value: -54
+  compute:
+    function: table_value
+    table: results/tables/experiment_predictions.csv
+    row:
+      motor_speed_rad_s: '2.4'
+      barrier_deg: ''
+      restitution: constant
+    column: min_deg
+  tolerance: 2
+  tolerance_reason: the excitation is calibrated to the 112 deg span; a symmetric model cannot match -54/+58
+    separately
+  errata: '28'
+- id: ch5_impact_every_period_N2.4
+  section: '5.4'
+  figure: 5.13(b)-(e)
+  words: 'barrier at -40, -30, -20 and -10 deg, N_m = 2.4 rad/s: It is seen that the ship experiences an impact
+    every excitation period'
+  thesis_value: true
+  compute:
+    function: table_relation
+    table: results/tables/experiment_predictions.csv
+    row:
+      motor_speed_rad_s: '2.4'
+      restitution: constant
+    over:
+      barrier_deg:
+      - '-40'
+      - '-30'
+      - '-20'
+      - '-10'
+    column: impacts_per_period
+    relation: ==
+    than: 1
+  tolerance: 0
+  tolerance_reason: 'impacts counted over a whole number of steady forcing periods: one per period is exactly
+    1'
+  evidence: with the excitation calibrated to the free-response span the predicted motion with the barrier
+    capsizes or grows (errata 32); results/tables/experiment_sensitivity.csv has the weaker waves
+  errata: '32'
+- id: ch5_max40_above_barrier
+  section: '5.4'
+  figure: 5.13(b)
+  words: 'barrier at -40 deg: the maximum roll angle amplitude in the positive direction is 46 deg which is
+    greater than the absolute value of the impact angle'
+  thesis_value: true
+  compute:
+    function: table_relation
+    table: results/tables/experiment_predictions.csv
+    row:
+      motor_speed_rad_s: '2.4'
+      barrier_deg: '-40'
+      restitution: constant
+    column: max_pos_deg
+    relation: '>'
+    than: 40
+  tolerance: 0
+  tolerance_reason: an inequality
+  evidence: with the excitation calibrated to the free-response span the predicted motion with the barrier
+    capsizes or grows (errata 32); results/tables/experiment_sensitivity.csv has the weaker waves
+  errata: '32'
+- id: ch5_max40_below_free
+  section: '5.4'
+  figure: 5.13(b)
+  words: 'barrier at -40 deg: the maximum positive roll 46 deg is smaller than the maximum positive angle in
+    the absence of the barrier'
+  thesis_value: true
+  compute:
+    function: table_relation
+    table: results/tables/experiment_predictions.csv
+    row:
+      motor_speed_rad_s: '2.4'
+      barrier_deg: '-40'
+      restitution: constant
+    than_row:
+      barrier_deg: ''
+    column: max_pos_deg
+    relation: <
+  tolerance: 0
+  tolerance_reason: an inequality
+  evidence: with the excitation calibrated to the free-response span the predicted motion with the barrier
+    capsizes or grows (errata 32); results/tables/experiment_sensitivity.csv has the weaker waves
+  errata: '32'
+- id: ch5_reduction_grows_N2.4
+  section: '5.4'
+  figure: '5.26'
+  words: 'N_m = 2.4 rad/s: the % reduction in amplitude of model response increases as the magnitude of impact
+    angle decreases (-40, -30, -20, -10 deg)'
+  thesis_value: true
+  compute:
+    function: table_sequence
+    table: results/tables/experiment_predictions.csv
+    row:
+      motor_speed_rad_s: '2.4'
+      restitution: constant
+    by: barrier_deg
+    values:
+    - '-40'
+    - '-30'
+    - '-20'
+    - '-10'
+    column: reduction_pct
+    relation: <
+  tolerance: 0
+  tolerance_reason: 'an ordering: strictly increasing'
+  evidence: with the excitation calibrated to the free-response span the predicted motion with the barrier
+    capsizes or grows (errata 32); results/tables/experiment_sensitivity.csv has the weaker waves
+  errata: '32'
+- id: ch5_reduction_grows_N2.8
+  section: '5.4'
+  figure: '5.26'
+  words: 'N_m = 2.8 rad/s: the % reduction in amplitude of model response increases as the magnitude of impact
+    angle decreases (-40, -30, -20, -10 deg)'
+  thesis_value: true
+  compute:
+    function: table_sequence
+    table: results/tables/experiment_predictions.csv
+    row:
+      motor_speed_rad_s: '2.8'
+      restitution: constant
+    by: barrier_deg
+    values:
+    - '-40'
+    - '-30'
+    - '-20'
+    - '-10'
+    column: reduction_pct
+    relation: <
+  tolerance: 0
+  tolerance_reason: 'an ordering: strictly increasing'
+  evidence: with the excitation calibrated to the free-response span the predicted motion with the barrier
+    capsizes or grows (errata 32); results/tables/experiment_sensitivity.csv has the weaker waves
+  errata: '32'
+- id: ch5_reduction_lower_N2.8
+  section: '5.4'
+  figure: '5.26'
+  words: for motor speed N_m = 2.8 rad/s, which simulates severe sea conditions, the significance of damping
+    due to inelastic impact is dropped dramatically (reduction below that at 2.4 rad/s for every barrier)
+  thesis_value: true
+  compute:
+    function: table_relation
+    table: results/tables/experiment_predictions.csv
+    row:
+      motor_speed_rad_s: '2.8'
+      restitution: constant
+    over:
+      barrier_deg:
+      - '-40'
+      - '-30'
+      - '-20'
+      - '-10'
+    than_row:
+      motor_speed_rad_s: '2.4'
+    column: reduction_pct
+    relation: <
+  tolerance: 0
+  tolerance_reason: an inequality per barrier
+  evidence: with the excitation calibrated to the free-response span the predicted motion with the barrier
+    capsizes or grows (errata 32); results/tables/experiment_sensitivity.csv has the weaker waves
+  errata: '32'
+- id: ch5_impact_reduces_amplitude
+  section: '5.6'
+  figure: '5.26'
+  words: Experiments showed that the impact of the ship with the barrier reduced the amplitude of response
+    (N_m = 2.4 and 2.8 rad/s, every barrier; here in the predicted response)
+  thesis_value: true
+  compute:
+    function: table_relation
+    table: results/tables/experiment_predictions.csv
+    row:
+      restitution: constant
+    over:
+      motor_speed_rad_s:
+      - '2.4'
+      - '2.8'
+      barrier_deg:
+      - '-40'
+      - '-30'
+      - '-20'
+      - '-10'
+    column: reduction_pct
+    relation: '>'
+    than: 0
+  tolerance: 0
+  tolerance_reason: an inequality per case
+  evidence: with the excitation calibrated to the free-response span the predicted motion with the barrier
+    capsizes or grows (errata 32); results/tables/experiment_sensitivity.csv has the weaker waves
+  errata: '32'
+- id: ch5_N2.2_amplitude_falls
+  section: '5.4'
+  figure: 5.22(b)-(d)
+  words: 'N_m = 2.2 rad/s: as the magnitude of impact angle decreases, the model amplitude response in the
+    positive direction decreases (-40, -30, -20 deg)'
+  thesis_value: true
+  compute:
+    function: table_sequence
+    table: results/tables/experiment_predictions.csv
+    row:
+      motor_speed_rad_s: '2.2'
+      restitution: constant
+    by: barrier_deg
+    values:
+    - '-40'
+    - '-30'
+    - '-20'
+    column: max_pos_deg
+    relation: '>'
+  tolerance: 0
+  tolerance_reason: 'an ordering: strictly decreasing'
+  evidence: with the excitation calibrated to the free-response span the predicted motion with the barrier
+    capsizes or grows (errata 32); results/tables/experiment_sensitivity.csv has the weaker waves
+  errata: '32'
+- id: ch5_N2.2_large_at_10deg
+  section: '5.4'
+  figure: 5.22(e)
+  words: 'N_m = 2.2 rad/s, barrier at -10 deg: the model response reaches a surprisingly large value in the
+    positive direction (larger than at -20 deg)'
+  thesis_value: true
+  compute:
+    function: table_relation
+    table: results/tables/experiment_predictions.csv
+    row:
+      motor_speed_rad_s: '2.2'
+      barrier_deg: '-10'
+      restitution: constant
+    than_row:
+      barrier_deg: '-20'
+    column: max_pos_deg
+    relation: '>'
+  tolerance: 0
+  tolerance_reason: an inequality
+  errata: '32'
+- id: ch5_N2.2_sticks_at_10deg
+  section: '5.4'
+  figure: 5.22(e), 5.25
+  words: 'N_m = 2.2 rad/s, barrier at -10 deg: at the instant of impact, the model sticks with the barrier
+    for certain interval of time'
+  thesis_value: true
+  compute:
+    function: table_relation
+    table: results/tables/experiment_predictions.csv
+    row:
+      motor_speed_rad_s: '2.2'
+      barrier_deg: '-10'
+      restitution: constant
+    column: stuck_time_s
+    relation: '>'
+    than: 0
+  tolerance: 0
+  tolerance_reason: the model sticks for some time or it does not
+  evidence: the constant e = 0.73 the thesis adopts for its simulations (Sec. 5.5.1.3); the velocity-dependent
+    law (eq. 5.23) is the row restitution = velocity
+  errata: '30'
+- id: ch5_restoring_root_82
+  section: 5.5.1.2
+  words: the restoring moment vanishes at the ship model capsizing angle phi_c = 82 deg (with the printed C3
+    = -10.421 s^-2, C5 = 0.87 s^-2 and omega_n = 4.2 rad/s)
+  thesis_value: 82
+  compute:
+    function: restoring_root
+    omega_n: 4.2
+    c3: -10.421
+    c5: 0.87
+    index: 0
+  tolerance: 0.5
+  tolerance_reason: the angles are printed in whole degrees
+  evidence: C5 = 0.87 is printed to two digits; the roots 82 and 180 deg give C5 = 0.8726 and C3 = -10.400
+    (exp_c5_exp, exp_c3_exp); the printed C3 needs omega_n = 4.2043 rad/s (docs/errata.md, Sec. C, note on
+    eq. 5.22)
+- id: ch5_restoring_root_180
+  section: 5.5.1.2
+  words: the restoring moment vanishes at phi = 180 deg (with the printed C3 = -10.421 s^-2, C5 = 0.87 s^-2
+    and omega_n = 4.2 rad/s)
+  thesis_value: 180
+  compute:
+    function: restoring_root
+    omega_n: 4.2
+    c3: -10.421
+    c5: 0.87
+    index: 1
+  tolerance: 0.5
+  tolerance_reason: the angles are printed in whole degrees
+  evidence: C5 = 0.87 is printed to two digits; the roots 82 and 180 deg give C5 = 0.8726 and C3 = -10.400
+    (exp_c5_exp, exp_c3_exp); the printed C3 needs omega_n = 4.2043 rad/s (docs/errata.md, Sec. C, note on
+    eq. 5.22)
+- id: ch5_restitution_limits
+  section: 5.5.1.3
+  figure: '5.29'
+  words: 'e = Exp{c1 |phi''_-| + c2 |phi''_-|^2} where c1 and c2 < 0 which satisfy the boundary conditions:
+    e = 1 at |phi''_-| = 0, and e = 0 at |phi''_-| = infinity (fit c1 = -0.209, c2 = -0.0296; a monotonic decrease)'
+  thesis_value: true
+  compute:
+    function: restitution_limits
+    c1: -0.209
+    c2: -0.0296
+  tolerance: 0
+  tolerance_reason: properties of the printed law; no numerical error beyond the grid check
+  errata: '30'
+- id: ch5_restitution_mean
+  section: 5.5.1.3
+  words: For motor speed N_m = 2.4 rad/s, the average value of the coefficient of restitution estimated from
+    the time history records shown in Figures 5.13 (b)-(e) is found e = 0.73
+  thesis_value: 0.73
+  compute:
+    function: not_computable
+    reason: the measured records of Figs. 5.13(b)-(e) and their impact velocities are not available; eq. 5.23
+      gives e = 0.73 at |phi'_-| = 1.275 rad/s (experiment_identification.csv)
+  tolerance: 0.005
+  tolerance_reason: half the last digit printed
+  errata: '30'
+- id: ch5_restitution_fit_c1
+  section: 5.5.1.3
+  figure: '5.29'
+  words: 'the fitting curve is: e = Exp{-0.209 |phi''_-| - 0.0296 |phi''_-|^2} (c1)'
+  thesis_value: -0.209
+  compute:
+    function: not_computable
+    reason: the measured restitution scatter of Fig. 5.29 is not available
+  tolerance: 0.0005
+  tolerance_reason: half the last digit printed
+  errata: '30'
+- id: ch5_restitution_fit_c2
+  section: 5.5.1.3
+  figure: '5.29'
+  words: 'the fitting curve is: e = Exp{-0.209 |phi''_-| - 0.0296 |phi''_-|^2} (c2)'
+  thesis_value: -0.0296
+  compute:
+    function: not_computable
+    reason: the measured restitution scatter of Fig. 5.29 is not available
+  tolerance: 5.0e-05
+  tolerance_reason: half the last digit printed
+  errata: '30'
+- id: ch5_damping_a_fit
+  section: 5.5.1.4
+  words: Such parameter optimization procedure gives a = 0.05
+  thesis_value: 0.05
+  compute:
+    function: not_computable
+    reason: fitted to the measured forced response at N_m = 2.4 rad/s (Figs. 5.12, 5.13(a), 5.14(a), 5.31(a)),
+      which is not available; roll uses the printed value
+  tolerance: 0.005
+  tolerance_reason: half the last digit printed
+- id: ch5_neff_fit
+  section: 5.5.1.4
+  words: Such parameter optimization procedure gives ... N_eff = 0.84 1/sec^2
+  thesis_value: 0.84
+  compute:
+    function: not_computable
+    reason: fitted to the measured forced response at N_m = 2.4 rad/s (Figs. 5.12, 5.13(a), 5.14(a), 5.31(a)),
+      which is not available; roll uses the printed value
+  tolerance: 0.005
+  tolerance_reason: half the last digit printed
+  errata: '31'
+- id: ch5_free_decay_two_cycles
+  section: 5.5.1.1
+  figure: '5.28'
+  words: 'zeta = ln(phi_i / phi_i+1) / (2 pi) from the roll amplitudes of two successive cycles of the free
+    vibration from phi_0 = 10 deg (here: the identified eq. 5.12 with N_eff = 0.84, zeta = 0.14, omega_n =
+    4.2)'
+  thesis_value: true
+  compute:
+    function: successive_peaks
+    dataset: results/experiment/free_decay.nc
+    variable: phi_full
+  tolerance: 0
+  tolerance_reason: a record has two positive peaks or it does not
+  evidence: dry friction N_eff / omega_n^2 = 2.73 deg per swing stops the 10 deg decay within one swing; the
+    linear decay (phi_linear) gives zeta and omega_n (exp_zeta_exp, exp_omega_exp)
+  errata: '31'
+- id: ch5_predicted_above_measured_40deg
+  section: 5.5.2
+  figure: '5.31'
+  words: 'barrier at -40 deg, N_m = 2.4 rad/s: It is seen that the predicted amplitude in both time history
+    record and FFT plot is larger than the measured one (measured 46 deg; a bounded steady response)'
+  thesis_value: true
+  compute:
+    function: table_relation
+    table: results/tables/experiment_predictions.csv
+    row:
+      motor_speed_rad_s: '2.4'
+      barrier_deg: '-40'
+      restitution: constant
+    column: max_pos_deg
+    relation: '>'
+    than: 46
+  tolerance: 0
+  tolerance_reason: an inequality; a capsized run has no steady amplitude
+  evidence: the thesis's prediction used the measured multi-harmonic wave; roll's uses one harmonic calibrated
+    to the free span (errata 28, 29). with the excitation calibrated to the free-response span the predicted
+    motion with the barrier capsizes or grows (errata 32); results/tables/experiment_sensitivity.csv has the
+    weaker waves
+  errata: '32'
+- id: ch5_predicted_above_measured_10deg
+  section: 5.5.2
+  figure: '5.31'
+  words: 'barrier at -10 deg, N_m = 2.4 rad/s: It is seen that the predicted amplitude in both time history
+    record and FFT plot is larger than the measured one (measured 22 deg; a bounded steady response)'
+  thesis_value: true
+  compute:
+    function: table_relation
+    table: results/tables/experiment_predictions.csv
+    row:
+      motor_speed_rad_s: '2.4'
+      barrier_deg: '-10'
+      restitution: constant
+    column: max_pos_deg
+    relation: '>'
+    than: 22
+  tolerance: 0
+  tolerance_reason: an inequality; a capsized run has no steady amplitude
+  evidence: the thesis's prediction used the measured multi-harmonic wave; roll's uses one harmonic calibrated
+    to the free span (errata 28, 29). with the excitation calibrated to the free-response span the predicted
+    motion with the barrier capsizes or grows (errata 32); results/tables/experiment_sensitivity.csv has the
+    weaker waves
+  errata: '32'
+- id: ch5_fourier_fit
+  section: 5.5.2
+  figure: '5.30'
+  words: It can be seen that Fourier series representation perfectly agrees with the experimental data
+  thesis_value: true
+  compute:
+    function: not_computable
+    reason: the measured wave record (Fig. 5.12) and the fitted h_i, Omega_i, epsilon_i are not given; roll
+      uses one harmonic calibrated to the free span (errata 28, 29)
+  tolerance: 0
+  tolerance_reason: a statement
+- id: ch5_same_frequency_components
+  section: 5.5.2
+  figure: '5.32'
+  words: both plots reveal multi-periodic response with the same frequency components
+  thesis_value: true
+  compute:
+    function: not_computable
+    reason: the measured responses of Figs. 5.31-5.32 are not available
+  tolerance: 0
+  tolerance_reason: a statement
+- id: ch5_wave_two_frequencies
+  section: '5.4'
+  figure: 5.12(c)
+  words: 'N_m = 2.4 rad/s: the free surface wave height is periodic with two major frequencies'
+  thesis_value: 2
+  compute:
+    function: not_computable
+    reason: the measured wave record of Fig. 5.12 is not available; the second frequency is not printed (errata
+      28)
+  tolerance: 0
+  tolerance_reason: a count
+- id: ch5_wave_three_frequencies
+  section: '5.4'
+  figure: 5.21(c)
+  words: 'N_m = 2.2 rad/s: the wave generates a multiple frequency excitation of the ship model with three
+    major frequencies'
+  thesis_value: 3
+  compute:
+    function: not_computable
+    reason: the measured wave record of Fig. 5.21 is not available
+  tolerance: 0
+  tolerance_reason: a count
+- id: ch5_sensor_calibration
+  section: 5.3.1
+  figure: '5.9'
+  words: The calibration curve may be described by the following equation phi(deg) = 18 V(V)
+  thesis_value: 18
+  compute:
+    function: not_computable
+    reason: the calibration points of Fig. 5.9 are not given
+  tolerance: 0.5
+  tolerance_reason: half the last digit printed
+- id: ch5_gauge_calibration
+  section: 5.3.2
+  figure: '5.11'
+  words: the calibration curve of wave gauge ... eta(mm) = 50.194 V(V) + 327.55 (slope)
+  thesis_value: 50.194
+  compute:
+    function: not_computable
+    reason: the calibration points of Fig. 5.11 are not given
+  tolerance: 0.0005
+  tolerance_reason: half the last digit printed
+- id: ch5_flattening_10deg
+  section: '5.4'
+  figure: 5.13(e), 5.15(e)
+  words: 'barrier at -10 deg, N_m = 2.4 rad/s: the model response exhibits flattening at the positive peak
+    at an angle less than 20 deg ... for duration less than 0.5 sec'
+  thesis_value: 0.5
+  compute:
+    function: not_computable
+    reason: a feature of the measured record of Fig. 5.13(e), which is not available
+  tolerance: 0
+  tolerance_reason: an upper bound (s)
+- id: ch5_stick_slip_46deg
+  section: '5.4'
+  figure: 5.15(b)
+  words: a small velocity jump that occurs at phi = 46 deg is possibly attributed to the stick-slip phenomenon
+    between the ship model and the shaft
+  thesis_value: 46
+  compute:
+    function: not_computable
+    reason: a feature of the measured phase plot of Fig. 5.15(b), which is not available
+  tolerance: 1
+  tolerance_reason: read off a measured record (whole degrees)

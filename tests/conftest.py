@@ -15,6 +15,30 @@ if str(ROOT / "src") not in sys.path:  # allow running without an editable insta
 
 COPIED = ("Snakefile", "workflow", "config", "src", "docs")
 SMOKE = ("--configfile", "config/smoke.yaml")
+#: The browser of the report tests (marker ``browser``; Debian's chromium package).
+CHROMIUM = Path("/usr/bin/chromium")
+_DESELECTED_BROWSER = pytest.StashKey[int]()
+
+
+def pytest_collection_modifyitems(config, items):
+    """Deselect the ``browser`` tests where /usr/bin/chromium is missing (and say so
+    in the summary, :func:`pytest_terminal_summary`): not skipped, not passed."""
+    if CHROMIUM.exists():
+        return
+    browser = [item for item in items if item.get_closest_marker("browser")]
+    if browser:
+        items[:] = [item for item in items if not item.get_closest_marker("browser")]
+        config.hook.pytest_deselected(items=browser)
+        config.stash[_DESELECTED_BROWSER] = len(browser)
+
+
+def pytest_terminal_summary(terminalreporter, exitstatus, config):
+    """The note on deselected browser tests."""
+    n = config.stash.get(_DESELECTED_BROWSER, 0)
+    if n:
+        terminalreporter.write_line(
+            f"NOTE: {n} browser test(s) deselected: {CHROMIUM} is not installed "
+            "(apt-get install chromium; .ci/run installs it)", yellow=True, bold=True)
 
 
 def copy_repo(dst: Path) -> Path:
@@ -29,18 +53,21 @@ def copy_repo(dst: Path) -> Path:
     return dst
 
 
-def snakemake(repo: Path, *args: str, timeout: float = 600) -> subprocess.CompletedProcess:
-    """Run snakemake in ``repo`` (PYTHONPATH=src, as a user without an install).
+def snakemake(repo: Path, *args: str, timeout: float = 600,
+              env: dict | None = None) -> subprocess.CompletedProcess:
+    """Run snakemake in ``repo`` (PYTHONPATH=src, as a user without an install;
+    ``env``: extra environment variables).
 
     The numba cache is left to the workflow's default (``repo/.numba_cache``): numba
     keys cache entries by source path, so a shared cache would not be reused by a
     temporary copy anyway, only filled.
     """
-    env = {k: v for k, v in os.environ.items()
-           if k not in ("NUMBA_CACHE_DIR", "ROLL_NUMBA_CACHE_BASE")}
-    env["PYTHONPATH"] = "src"
+    run_env = {k: v for k, v in os.environ.items()
+               if k not in ("NUMBA_CACHE_DIR", "ROLL_NUMBA_CACHE_BASE")}
+    run_env.update(env or {})
+    run_env["PYTHONPATH"] = "src"
     return subprocess.run(
-        [sys.executable, "-m", "snakemake", *args], cwd=repo, env=env,
+        [sys.executable, "-m", "snakemake", *args], cwd=repo, env=run_env,
         capture_output=True, text=True, timeout=timeout,
     )
 
@@ -66,9 +93,11 @@ def job_stats(text: str) -> dict[str, int]:
 
 @pytest.fixture(scope="session")
 def smoke_run(tmp_path_factory):
-    """The smoke workflow (config/smoke.yaml) run once in a scratch copy."""
+    """The smoke workflow (config/smoke.yaml) run once in a scratch copy, with the
+    figure check on (ROLL_FIGURE_CHECK=1: a figure that fails roll.plots.quality
+    fails its job, and so this run)."""
     work = copy_repo(tmp_path_factory.mktemp("smoke"))
-    res = snakemake(work, "-j2", *SMOKE, timeout=1800)
+    res = snakemake(work, "-j2", *SMOKE, timeout=1800, env={"ROLL_FIGURE_CHECK": "1"})
     assert res.returncode == 0, output(res)
     return work
 

@@ -14,10 +14,12 @@ from conftest import copy_repo, job_stats, output, snakemake  # noqa: E402
 
 STUDY = ("--config", "study=example_ship")
 #: rule -> jobs of config/studies/example_ship.yaml: 5 figures, 2 runs, 1 basin sweep,
-#: 2 S_f sweeps, the thresholds table and the kernel cache
+#: 2 S_f sweeps, the thresholds table (and its HTML table for the report) and the
+#: kernel cache
 EXPECTED = {"numba_kernels": 1, "simulate": 2, "unperturbed_orbits": 1,
             "unperturbed_potential": 1, "basin_sweep": 1, "basin_sweep_sf": 2,
-            "response_figure": 1, "basin_figure": 2, "basin_thresholds": 1, "all": 1}
+            "response_figure": 1, "basin_figure": 2, "basin_thresholds": 1, "html_table": 1,
+            "all": 1}
 SMALL = {"basins": {"n": 15, "periods": 20,
                     "sf": {"n": 11, "periods": 20, "a_step": 0.04, "chunks": 1}}}
 
@@ -38,7 +40,7 @@ def test_study_plans_only_what_it_asks_for(repo):
 
 def test_study_from_a_configfile_that_names_it(repo, tmp_path):
     """A --configfile that sets `study:` is a study by itself (not merged over the
-    thesis config): the same 13 jobs."""
+    thesis config): the same 14 jobs."""
     own = yaml.safe_load((repo / "config" / "studies" / "example_ship.yaml").read_text())
     own["study"] = "my_ship"
     f = tmp_path / "my_ship.yaml"

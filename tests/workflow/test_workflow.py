@@ -206,17 +206,21 @@ def test_smoke_run_produces_every_figure(smoke_run):
     assert all("-n4-s0_P40_" in s.name for s in searched)
 
 
+def test_smoke_figures_pass_the_figure_check(smoke_run):
+    """The smoke run has ROLL_FIGURE_CHECK=1 (tests/conftest.py), so a failing figure
+    fails the run; here: the check ran on every figure and found nothing."""
+    logs = sorted((smoke_run / "results" / "logs" / "figures").glob("*.log"))
+    assert len(logs) >= len(config_figures("config.yaml"))
+    for log in logs:
+        text = log.read_text()
+        assert f"figure check passed: results/figures/{log.stem}.png" in text, (log.name, text)
+        assert "figure check warning" not in text, (log.name, text)
+
+
 def test_smoke_run_is_up_to_date(smoke_run):
     res = snakemake(smoke_run, "-n", *SMOKE)
     assert res.returncode == 0, output(res)
     assert "Nothing to be done" in output(res), output(res)
-
-
-def test_smoke_report(smoke_run):
-    res = snakemake(smoke_run, "--report", "results/report.html", *SMOKE)
-    assert res.returncode == 0, output(res)
-    html = (smoke_run / "results" / "report.html").read_text(encoding="utf-8")
-    assert "Thesis Figure 3.5" in html and "Chapter 3" in html
 
 
 @contextmanager

@@ -237,6 +237,8 @@ rule basin_figure:
             "results/figures/{fig}.png",
             caption="../report/figure.rst",
             category=figure_category,
+            subcategory=figure_subcategory,
+            labels=figure_labels,
         ),
     params:
         figure=figure_entry,
@@ -266,6 +268,8 @@ rule basin_figure_convergence:
             "results/figures/extra_basin_convergence.png",
             caption="../report/extra_basin_convergence.rst",
             category="Numerics",
+            subcategory="Convergence of the stability fraction",
+            labels={"figure": "extra: S_f convergence"},
         ),
     params:
         figure={"kind": "convergence", "thesis": "convergence"},

@@ -30,6 +30,7 @@ os.environ.update(PYTHONPATH=os.pathsep.join([str(SRC)] + _pythonpath))
 from roll.params import ParameterError  # noqa: E402  (after the environment is set)
 from roll.pipeline import common as C  # noqa: E402
 from roll.pipeline import config as CFG  # noqa: E402
+from roll.pipeline import report as RP  # noqa: E402
 
 
 # --------------------------------------------------------------------------- #
@@ -131,9 +132,30 @@ def physics_caption(wildcards):
 
 
 def figure_category(wildcards):
-    """Report category of ``{fig}``: the thesis chapter, e.g. "Chapter 3" (a study's
-    figures: the study's name)."""
-    return C.thesis_chapter(FIGURES[wildcards.fig]["thesis"]) if THESIS else STUDY
+    """Report category of ``{fig}`` (any figure section of the config): the thesis
+    chapter, e.g. "Chapter 3" (a study's figures: the study's name)."""
+    return RP.figure_category(config, wildcards.fig)
+
+
+def figure_subcategory(wildcards):
+    """Report subcategory of ``{fig}``: its thesis section, e.g. "4.3 Model 2 (...)"
+    (a study's figures: their kind)."""
+    return RP.figure_subcategory(config, wildcards.fig)
+
+
+def figure_labels(wildcards):
+    """The report gallery's label of ``{fig}``: ``{"figure": "fig3_05 (Fig. 3.5)"}``."""
+    return RP.figure_labels(config, wildcards.fig)
+
+
+def table_subcategory(wildcards):
+    """Report subcategory of the HTML table ``{table}``: its thesis section."""
+    return RP.table_subcategory(config, wildcards.table)
+
+
+def table_labels(wildcards):
+    """The report's label of the HTML table ``{table}``: ``{"table": "regimes.csv"}``."""
+    return {"table": f"{wildcards.table}.csv"}
 
 
 # --------------------------------------------------------------------------- #

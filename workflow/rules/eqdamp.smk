@@ -117,8 +117,7 @@ rule eqdamp_table:
         sensitivity="results/eqdamp/sensitivity.nc",
         lib=lib_deps("workflow/scripts/eqdamp_table.py"),
     output:
-        report("results/tables/eqdamp_quoted_errors.csv",
-               caption="../report/eqdamp_table.rst", category="Chapter 4"),
+        "results/tables/eqdamp_quoted_errors.csv",  # in the report: rule html_table
     params:
         expect=lambda w, input: EQ.expectations(config, [input.sensitivity]),
     log:
@@ -139,7 +138,7 @@ rule eqdamp_figure:
         lib=lib_deps("workflow/scripts/eqdamp_figure.py"),
     output:
         report("results/figures/{fig}.png", caption="../report/figure.rst",
-               category="Chapter 4"),
+               category=figure_category, subcategory=figure_subcategory, labels=figure_labels),
     params:
         figure=lambda wildcards: EQDAMP["figures"][wildcards.fig],
         caption=lambda w: caption_text(

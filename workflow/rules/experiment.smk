@@ -31,8 +31,7 @@ rule experiment_identification:
     input:
         lib=lib_deps("workflow/scripts/experiment_identification.py"),
     output:
-        report("results/tables/experiment_identification.csv",
-               caption="../report/experiment_identification.rst", category="Chapter 5"),
+        "results/tables/experiment_identification.csv",  # in the report: rule html_table
     log:
         "results/logs/experiment/identification.log",
     benchmark:
@@ -99,8 +98,7 @@ rule experiment_predictions:
         responses=lambda wildcards: EXP.all_response_files(EXPERIMENT),
         lib=lib_deps("workflow/scripts/experiment_predictions.py"),
     output:
-        report("results/tables/experiment_predictions.csv",
-               caption="../report/experiment_predictions.rst", category="Chapter 5"),
+        "results/tables/experiment_predictions.csv",  # in the report: rule html_table
     params:
         expect=lambda w, input: EXP.expectations(config, input.responses),
     log:
@@ -145,8 +143,7 @@ rule experiment_sensitivity_table:
         sensitivity="results/experiment/sensitivity.nc",
         lib=lib_deps("workflow/scripts/experiment_sensitivity_table.py"),
     output:
-        report("results/tables/experiment_sensitivity.csv",
-               caption="../report/experiment_sensitivity.rst", category="Chapter 5"),
+        "results/tables/experiment_sensitivity.csv",  # in the report: rule html_table
     params:
         expect=lambda w, input: EXP.expectations(config, [input.sensitivity]),
     log:
@@ -187,7 +184,7 @@ rule experiment_figure:
                                   "lib": lib_deps("workflow/scripts/experiment_figure.py")}),
     output:
         report("results/figures/{fig}.png", caption="../report/figure.rst",
-               category="Chapter 5"),
+               category=figure_category, subcategory=figure_subcategory, labels=figure_labels),
     params:
         figure=lambda wildcards: EXPERIMENT["figures"][wildcards.fig],
         settings=lambda wildcards: {k: EXPERIMENT[k] for k in ("model", "morlet")},

@@ -94,8 +94,7 @@ rule panel_search_table:
         searches=expand("results/search/{search}.nc", search=sorted(RESPONSES.searches)),
         lib=lib_deps("workflow/scripts/panel_search_table.py"),
     output:
-        report("results/tables/panel_search.csv", caption="../report/panel_search.rst",
-               category="Tables"),
+        "results/tables/panel_search.csv",  # in the report as an HTML table (rule html_table)
     params:
         expect=lambda w, input: R.expectations(RESPONSES, input.searches),
     log:
@@ -116,6 +115,8 @@ rule response_figure:
             "results/figures/{fig}.png",
             caption="../report/figure.rst",
             category=figure_category,
+            subcategory=figure_subcategory,
+            labels=figure_labels,
         ),
     params:
         figure=figure_entry,

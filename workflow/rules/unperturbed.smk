@@ -20,6 +20,8 @@ rule unperturbed_potential:
             "results/figures/{fig}.png",
             caption="../report/figure.rst",
             category=figure_category,
+            subcategory=figure_subcategory,
+            labels=figure_labels,
         ),
     params:
         figure=figure_entry,
@@ -47,6 +49,8 @@ rule unperturbed_orbits:
             "results/figures/{fig}.png",
             caption="../report/figure.rst",
             category=figure_category,
+            subcategory=figure_subcategory,
+            labels=figure_labels,
         ),
     params:
         figure=figure_entry,

@@ -10,5 +10,5 @@ one_line_errors()
 sm = snakemake  # noqa: F821
 rows = claims.evaluate(claims.load_registry(sm.input.registry), {p: p for p in sm.input.data},
                       expect=sm.params.expect)
-claims.write_reports(rows, sm.output.csv, sm.output.md)
-print({s: sum(r["status"] == s for r in rows) for s in claims.STATUSES})
+claims.write_reports(rows, sm.output.csv, sm.output.md, sm.output.html, sm.output.summary)
+print(claims.status_counts(rows))

@@ -9,13 +9,16 @@ optional ``evidence`` (why a difference arises: convergence data, the surviving
 attractor, an errata entry).  :func:`evaluate` computes every reproduced value
 and a status: ``reproduced`` (within tolerance, or the statement holds),
 ``differs`` or ``not computable`` (the dataset the claim needs is not produced by
-this configuration).  Nothing here is tuned: a claim either holds or the
-difference is reported.
+this configuration, or, with the function ``not_computable``, no data can check it:
+an experimental record the thesis does not give; its ``reason`` is reported).
+Nothing here is tuned: a claim either holds or the difference is reported.
 """
 from __future__ import annotations
 
 import csv
+import itertools
 import math
+import operator
 import re
 from collections.abc import Mapping
 from pathlib import Path
@@ -52,7 +55,13 @@ def inputs_of(claims) -> list[str]:
         for key in ("dataset", "table"):
             if key in c["compute"]:
                 out.add(c["compute"][key])
+        out.update(p["dataset"] for p in c["compute"].get("points", []))
     return sorted(out)
+
+
+class NotComputable(LookupError):
+    """A claim that no data of ``roll`` can check (an experimental record the thesis
+    does not give); its message is the reason, reported as the claim's evidence."""
 
 
 # --------------------------------------------------------------------------- #
@@ -150,15 +159,23 @@ def _ordered(args, files, done):
     return all(op(x, y) for x, y in zip(vals, vals[1:]))
 
 
-def _table_value(args, files, done):
-    path = args["table"]
+def _read_table(path, files) -> list[dict]:
     if path not in files or not Path(files[path]).is_file():
         raise FileNotFoundError(path)
     with open(files[path], newline="", encoding="utf-8") as fh:
-        rows = list(csv.DictReader(fh))
-    match = [r for r in rows if all(str(r.get(k)) == str(v) for k, v in args.get("row", {}).items())]
+        return list(csv.DictReader(fh))
+
+
+def _one_row(rows, sel, path) -> dict:
+    match = [r for r in rows if all(str(r.get(k)) == str(v) for k, v in sel.items())]
     if len(match) != 1:
-        raise LookupError(f"{path}: {len(match)} rows match {args.get('row')}")
+        raise LookupError(f"{path}: {len(match)} rows match {sel}")
+    return match[0]
+
+
+def _table_value(args, files, done):
+    path = args["table"]
+    match = [_one_row(_read_table(path, files), args.get("row", {}), path)]
     v = match[0][args["column"]]
     if v == "" and args.get("fallback_column"):
         return match[0][args["fallback_column"]]
@@ -166,6 +183,209 @@ def _table_value(args, files, done):
         return float(v)
     except ValueError:
         return v
+
+
+#: The relations a claim may state between two numbers ("==" within ``tol``).
+_RELATIONS = {"<": operator.lt, "<=": operator.le, ">": operator.gt, ">=": operator.ge}
+
+
+def _holds(x, y, relation, tol=0.0) -> bool:
+    return abs(x - y) <= tol if relation == "==" else _RELATIONS[relation](x, y)
+
+
+def _cell(row, column):
+    """A table cell as a float, or None (empty: a capsized run has no amplitude)."""
+    try:
+        return float(row[column])
+    except (TypeError, ValueError):
+        return None
+
+
+def _why_empty(row) -> str:
+    return row.get("status") or "no value"
+
+
+def _table_relation(args, files, done):
+    """``column`` of the ``row`` stands in ``relation`` to the number ``than`` or to
+    the same column of the row ``row`` + ``than_row``; with ``over`` (column ->
+    values) for every combination of those values.  An empty cell fails."""
+    path, rel, tol = args["table"], args["relation"], float(args.get("tol", 0.0))
+    rows = _read_table(path, files)
+    over = args.get("over") or {}
+    ok, notes = True, []
+    for combo in itertools.product(*over.values()):
+        sel = dict(args.get("row", {}), **dict(zip(over, combo)))
+        where = ", ".join(f"{k} = {v}" for k, v in zip(over, combo))
+        at = f"{where}: " if where else ""
+        r = _one_row(rows, sel, path)
+        x = _cell(r, args["column"])
+        if "than_row" in args:
+            r2 = _one_row(rows, dict(sel, **args["than_row"]), path)
+            y, why = _cell(r2, args["column"]), f"{args['than_row']}: {_why_empty(r2)}"
+        else:
+            y, why = float(args["than"]), ""
+        if x is None or y is None:
+            ok = False
+            notes.append(at + (_why_empty(r) if x is None else why))
+            continue
+        h = _holds(x, y, rel, tol)
+        ok &= h
+        notes.append(at + f"{x:.4g} {rel if h else 'not ' + rel} {y:.4g}")
+    return ok, f"{args['column']}: " + "; ".join(notes)
+
+
+def _table_sequence(args, files, done):
+    """``column`` over the rows ``row`` + {``by``: v} for v in ``values`` (in that
+    order): each consecutive pair in ``relation``.  An empty cell fails."""
+    path, rel = args["table"], args["relation"]
+    rows = _read_table(path, files)
+    cells = [_one_row(rows, dict(args.get("row", {}), **{args["by"]: v}), path)
+             for v in args["values"]]
+    xs = [_cell(r, args["column"]) for r in cells]
+    note = f"{args['column']} at {args['by']} = " + ", ".join(
+        f"{v}: {x:.4g}" if x is not None else f"{v}: {_why_empty(r)}"
+        for v, x, r in zip(args["values"], xs, cells))
+    if any(x is None for x in xs):
+        return False, note
+    return all(_holds(x, y, rel) for x, y in zip(xs, xs[1:])), note
+
+
+def _sf_eroded(args, files, done):
+    """S_f < 1 at amplitude ``a`` (the safe basin is eroded)."""
+    sf = _sf_at(args, files, done)
+    return sf < 1.0, f"S_f = {sf:.4g}"
+
+
+def _sf_sequence(args, files, done):
+    """S_f at each of ``points`` ({dataset, a}) in order: consecutive pairs in
+    ``relation`` ("<": the eroded area grows from one to the next)."""
+    sfs = [_sf_at(p, files, done) for p in args["points"]]
+    note = "S_f = " + ", ".join(f"{x:.4g}" for x in sfs)
+    return all(_holds(x, y, args["relation"]) for x, y in zip(sfs, sfs[1:])), note
+
+
+def _sf_nonincreasing(args, files, done):
+    """S_f never rises with the amplitude over the whole sweep ``dataset``."""
+    ds = _ds(args, files)
+    a, sf = ds.a.values, ds.stability_fraction.values
+    up = np.flatnonzero(np.diff(sf) > 0)
+    if up.size == 0:
+        return True
+    i = int(up[0])
+    return False, (f"S_f rises from {sf[i]:.3f} at a = {a[i]:g} to {sf[i + 1]:.3f} at "
+                   f"a = {a[i + 1]:g} ({up.size} rises on the grid)")
+
+
+def _erosion_width(args, files, done):
+    """Full-erosion minus onset amplitude of the sweep ``dataset`` (the amplitude
+    range over which S_f falls from 1 to 0: the smaller, the steeper the curve)."""
+    from roll.mapping.charts import erosion_thresholds
+
+    ds = _ds(args, files)
+    onset, full = erosion_thresholds(ds.a.values, ds.stability_fraction.values)
+    return full - onset, f"onset {onset:g}, full erosion {full:g}"
+
+
+def _band(args, files):
+    ds = _ds(args, files)
+    da = ds[args["variable"]]
+    for k, v in (args.get("select") or {}).items():
+        da = da.sel({k: v}, method="nearest")
+    x, v = da[args["coord"]].values, da.values
+    return x, (v > 0) if args.get("where", "positive") == "positive" else (v < 1)
+
+
+def _band_edge(args, files, done):
+    """Lowest (``edge: low``) or highest ``coord`` value where ``variable`` > 0
+    (``where: positive``, e.g. the rollover fraction) or < 1 (``where: eroded``,
+    S_f), after ``select``; NaN when there is none."""
+    x, inside = _band(args, files)
+    if not inside.any():
+        return math.nan, f"no {args['coord']} on the grid has {args['variable']} {args.get('where')}"
+    xs = x[inside]
+    gaps = int(np.count_nonzero(np.diff(np.flatnonzero(inside)) > 1))
+    edge = float(xs.min() if args["edge"] == "low" else xs.max())
+    return edge, (f"{args['coord']} = {xs.min():g} to {xs.max():g} on the grid"
+                  + (f", in {gaps + 1} separate intervals" if gaps else ", one interval"))
+
+
+def _band_widens(args, files, done):
+    """The range of ``coord`` (nu) where S_f < 1 (its grid points times the grid
+    step) never shrinks as ``along`` (a) grows over the chart ``dataset``, and grows
+    somewhere."""
+    ds = _ds(args, files)
+    sf = ds.stability_fraction.transpose(args["along"], args["coord"])
+    x = sf[args["coord"]].values
+    step = float(np.min(np.diff(x))) if x.size > 1 else 0.0
+    spans = [float(np.count_nonzero(r < 1)) * step for r in sf.values]
+    along = sf[args["along"]].values
+    shrink = [i for i in range(len(spans) - 1) if spans[i + 1] < spans[i]]
+    note = f"range of {args['coord']} with S_f < 1 at {args['along']} = " + ", ".join(
+        f"{a:g}: {s:.3g}" for a, s in zip(along, spans))
+    return not shrink and spans[-1] > spans[0], note
+
+
+def _unperturbed_orbit(args, files, done):
+    """The kind of the unperturbed orbit of energy ``H`` (eq. 3.8 with the barrier):
+    "periodic" below the grazing energy, "impact" between it and the energy V(q_c)
+    at the vanishing-stability angle, "unbounded" above."""
+    from roll.physics import grazing_energy, potential, vanishing_stability_angle
+
+    qi, c3, c5 = args.get("qi", -0.4), args.get("c3", -1.1), args.get("c5", 0.1)
+    h = float(args["H"])
+    hg, hc = grazing_energy(qi, c3, c5), potential(vanishing_stability_angle(c3, c5), c3, c5)
+    kind = "periodic" if h < hg else "impact" if h < hc else "unbounded"
+    return kind, f"H_g = {hg:.7g}, V(q_c) = {float(hc):.6g}"
+
+
+def _escape_energy(args, files, done):
+    """V(q_c): the energy above which the unperturbed motion is unbounded (the
+    potential at the vanishing-stability angle q_c, Zhuravlev |z| = q_c - q_i)."""
+    from roll.physics import potential, vanishing_stability_angle
+
+    c3, c5 = args.get("c3", -1.1), args.get("c5", 0.1)
+    return float(potential(vanishing_stability_angle(c3, c5), c3, c5))
+
+
+def _zhuravlev(which):
+    def f(args, files, done):
+        from roll.physics import zhuravlev_potential, zhuravlev_restoring
+
+        fn = zhuravlev_restoring if which == "restoring" else zhuravlev_potential
+        return float(fn(args["z"], args.get("qi", -0.4), args.get("c3", -1.1), args.get("c5", 0.1)))
+
+    return f
+
+
+def _restoring_root(args, files, done):
+    """The ``index``-th positive root (deg) of eq. 5.22 for ``omega_n``, ``c3``, ``c5``."""
+    from roll.experiment.theory import restoring_roots
+
+    return float(restoring_roots(args["omega_n"], args["c3"], args["c5"])[args["index"]])
+
+
+def _restitution_limits(args, files, done):
+    """Eq. 5.23 with ``c1``, ``c2``: e = 1 at |phi'_-| = 0, e falls strictly and
+    tends to 0 (checked on 0-100 rad/s, e(100 rad/s) below 1e-12)."""
+    v = np.linspace(0.0, 100.0, 10001)
+    e = np.exp(args["c1"] * v + args["c2"] * v**2)
+    ok = bool(e[0] == 1.0 and np.all(np.diff(e) < 0) and e[-1] < 1e-12)
+    return ok, f"e(0) = {e[0]:g}, e(1 rad/s) = {np.exp(args['c1'] + args['c2']):.4f}"
+
+
+def _successive_peaks(args, files, done):
+    """The record ``variable`` of ``dataset`` has at least two positive peaks (the
+    release counts as one): eq. 5.19 needs two successive ones."""
+    ds = _ds(args, files)
+    p = ds[args["variable"]].values
+    inner = np.flatnonzero((p[1:-1] > p[:-2]) & (p[1:-1] >= p[2:]) & (p[1:-1] > 0)) + 1
+    n = int(inner.size + (p[0] > 0 and p[0] >= p[1]))
+    return n >= 2, f"{n} positive peak(s) in {args['variable']}"
+
+
+def _not_computable(args, files, done):
+    """No data of roll checks the claim: raises :class:`NotComputable` (``reason``)."""
+    raise NotComputable(args["reason"])
 
 
 COMPUTE = {
@@ -176,6 +396,22 @@ COMPUTE = {
     "stability_fraction_at": _sf_at,
     "ordered": _ordered,
     "table_value": _table_value,
+    "table_relation": _table_relation,
+    "table_sequence": _table_sequence,
+    "sf_eroded": _sf_eroded,
+    "sf_sequence": _sf_sequence,
+    "sf_nonincreasing": _sf_nonincreasing,
+    "erosion_width": _erosion_width,
+    "band_edge": _band_edge,
+    "band_widens": _band_widens,
+    "unperturbed_orbit": _unperturbed_orbit,
+    "escape_energy": _escape_energy,
+    "zhuravlev_restoring": _zhuravlev("restoring"),
+    "zhuravlev_potential": _zhuravlev("potential"),
+    "restoring_root": _restoring_root,
+    "restitution_limits": _restitution_limits,
+    "successive_peaks": _successive_peaks,
+    "not_computable": _not_computable,
 }
 
 
@@ -217,6 +453,10 @@ def evaluate(claims, files: Mapping[str, str], expect: Mapping | None = None) ->
             row["status"] = _status(value, c)
             if row["status"] == "differs" and isinstance(value, float) and math.isnan(value):
                 row["reproduced"] = "not reached on the grid"
+        except NotComputable as exc:
+            row["reproduced"] = None
+            row["status"] = "not computable"
+            row["evidence"] = f"{row.get('evidence') or ''} (not computable: {exc})".strip()
         except (FileNotFoundError, LookupError) as exc:
             row["reproduced"] = None
             row["status"] = "not computable"
@@ -233,14 +473,34 @@ def _fmt(v) -> str:
     return str(v)
 
 
-def write_reports(rows, csv_path, md_path) -> None:
-    """claims.csv (every field) and a readable claims.md (written atomically)."""
+def status_counts(rows) -> dict[str, int]:
+    """How many of the evaluated claims ``rows`` have each status of :data:`STATUSES`."""
+    return {s: sum(r["status"] == s for r in rows) for s in STATUSES}
+
+
+def summary_rst(rows) -> str:
+    """The claims summary of the report's landing page (RST): a one-row table of the
+    number of claims reproduced, differing and not computable, and the total."""
+    counts = status_counts(rows)
+    cells = [*STATUSES, "total"], [*(str(counts[s]) for s in STATUSES), str(len(rows))]
+    lines = [".. list-table:: Thesis claims (results/report/claims.csv)", "   :header-rows: 1", ""]
+    for row in cells:
+        lines += [f"   * - {row[0]}"] + [f"     - {c}" for c in row[1:]]
+    return "\n".join(lines) + "\n"
+
+
+def write_reports(rows, csv_path, md_path, html_path=None, summary_path=None) -> None:
+    """claims.csv (every field), a readable claims.md and, when given, the report's
+    HTML table ``html_path`` (the counts, then every claim, coloured by status) and
+    the landing page's summary ``summary_path`` (:func:`summary_rst`), all written
+    atomically."""
     from roll.io import atomic_text, write_csv
+    from roll.replication.html import write_csv_html
 
     fields = ["id", "section", "figure", "thesis_value", "reproduced", "status", "tolerance",
               "tolerance_reason", "how", "words", "evidence", "errata"]
     write_csv(csv_path, [{k: r.get(k) for k in fields} for r in rows], fields, _fmt)
-    counts = {s: sum(r["status"] == s for r in rows) for s in STATUSES}
+    counts = status_counts(rows)
     md = ["# Replication claims", "",
           f"{len(rows)} claims: " + ", ".join(f"{n} {s}" for s, n in counts.items()) + ".", "",
           "Each row: what the thesis states, its value, what the pipeline reproduces, and the "
@@ -255,3 +515,12 @@ def write_reports(rows, csv_path, md_path) -> None:
                   f"{_fmt(r['reproduced'])} | {_fmt(r.get('tolerance'))} | **{r['status']}** | "
                   f"{ev.strip()} |")
     atomic_text(md_path, "\n".join(md) + "\n")
+    if html_path is not None:
+        intro = (f"<p><b>{len(rows)} claims</b>: "
+                 + ", ".join(f"{n} {s}" for s, n in counts.items())
+                 + ". Each row: what the thesis states (section, figure, words), its value, the "
+                 "value reproduced here and the status within the stated tolerance; the "
+                 "evidence column says what explains a difference.</p>")
+        write_csv_html(csv_path, html_path, "Replication claims", intro, status_column="status")
+    if summary_path is not None:
+        atomic_text(summary_path, summary_rst(rows))
