@@ -477,23 +477,23 @@ eqdamp:
 # runtime budget; config/paper.yaml has the issue's a-step 0.002 and 32 initial
 # conditions. Keys and defaults: workflow/schemas/config.schema.yaml (bifurcation).
 bifurcation:
-  n_ic: 8                   # initial conditions per value (seeded Halton sample of the grazing orbit)
+  n_ic: 32                  # initial conditions per value (seeded Halton sample of the grazing orbit)
   seed: 0
   n_samples: 32             # stroboscopic samples kept per trajectory
   threads: 1                # numba threads per sweep job (jobs run side by side)
   classifier: {settle_max: 2000, lyap_periods: 400, zero_one_c: 32}
   table: {n_ic: 4, seed: 0}
   diagrams:                 # a ranges end where the thesis says every initial condition capsizes
-    fig3_10: {thesis: "3.10", model: elastic, nu: 0.88, sweep: a, start: 0.0, stop: 0.14, step: 0.005}
-    fig3_16: {thesis: "3.16", model: elastic, nu: 0.94, sweep: a, start: 0.0, stop: 0.2, step: 0.005}
-    fig3_22: {thesis: "3.22", model: elastic, nu: 1.2, sweep: a, start: 0.0, stop: 0.17, step: 0.005}
+    fig3_10: {thesis: "3.10", model: elastic, nu: 0.88, sweep: a, start: 0.0, stop: 0.14, step: 0.004}
+    fig3_16: {thesis: "3.16", model: elastic, nu: 0.94, sweep: a, start: 0.0, stop: 0.2, step: 0.004}
+    fig3_22: {thesis: "3.22", model: elastic, nu: 1.2, sweep: a, start: 0.0, stop: 0.17, step: 0.004}
     fig3_25: {thesis: "3.25", model: elastic, a: 0.08, sweep: nu, start: 0.6, stop: 1.4, step: 0.025}
-    fig4_12: {thesis: "4.12", model: model1, e: 0.8, nu: 0.88, sweep: a, start: 0.0, stop: 0.2, step: 0.005}
-    fig4_14: {thesis: "4.14", model: model1, e: 0.8, nu: 0.94, sweep: a, start: 0.0, stop: 0.22, step: 0.005}
-    fig4_16: {thesis: "4.16", model: model1, e: 0.8, nu: 1.2, sweep: a, start: 0.0, stop: 0.18, step: 0.005}
-    fig4_23: {thesis: "4.23", model: model2, e: 0.8, nu: 0.88, sweep: a, start: 0.0, stop: 0.25, step: 0.005}
-    fig4_26: {thesis: "4.26", model: model2, e: 0.8, nu: 0.94, sweep: a, start: 0.0, stop: 0.29, step: 0.005}
-    fig4_29: {thesis: "4.29", model: model2, e: 0.8, nu: 1.2, sweep: a, start: 0.0, stop: 0.22, step: 0.005}
+    fig4_12: {thesis: "4.12", model: model1, e: 0.8, nu: 0.88, sweep: a, start: 0.0, stop: 0.2, step: 0.004}
+    fig4_14: {thesis: "4.14", model: model1, e: 0.8, nu: 0.94, sweep: a, start: 0.0, stop: 0.22, step: 0.004}
+    fig4_16: {thesis: "4.16", model: model1, e: 0.8, nu: 1.2, sweep: a, start: 0.0, stop: 0.18, step: 0.004}
+    fig4_23: {thesis: "4.23", model: model2, e: 0.8, nu: 0.88, sweep: a, start: 0.0, stop: 0.25, step: 0.004}
+    fig4_26: {thesis: "4.26", model: model2, e: 0.8, nu: 0.94, sweep: a, start: 0.0, stop: 0.29, step: 0.004}
+    fig4_29: {thesis: "4.29", model: model2, e: 0.8, nu: 1.2, sweep: a, start: 0.0, stop: 0.22, step: 0.004}
 
 # --- Initial conditions of the response panels that name a regime (Sec. 3.4.1) ---
 # (roll.mapping.search, rules panel_search / simulate_searched): the first of n_ic

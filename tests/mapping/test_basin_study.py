@@ -45,8 +45,10 @@ def test_basin_figures_write_png(tmp_path):
                    c3=P.c3, c5=P.c5, sf=float(ds.stability_fraction[i]))
               for i, a in enumerate(ds.a.values)]
     out2 = PB.basin_panels(panels, tmp_path / "b.png", "3.9", "basins")
-    curves = [dict(a=ds.a.values, sf=ds.stability_fraction.values,
-                   se=ds.stability_fraction_stderr.values, label="elastic")]
+    from roll.analysis.intervals import wilson_interval
+
+    lo, hi = wilson_interval(ds.n_safe.values, int(ds.attrs["n_inside"]))
+    curves = [dict(a=ds.a.values, sf=ds.stability_fraction.values, lo=lo, hi=hi, label="elastic")]
     out3 = PB.sf_panels([dict(title="nu = 0.88", curves=curves)], tmp_path / "s.png", "3.23", "S_f")
     for o, title in ((out, "Fig. 3.4"), (out2, "Fig. 3.9"), (out3, "Fig. 3.23")):
         img = Image.open(o)

@@ -185,3 +185,39 @@ def test_schema_classifier_defaults_match_the_library():
     config = yaml.safe_load((root / "config/config.yaml").read_text())["bifurcation"]
     for fig in config["diagrams"]:
         assert (root / "workflow/report" / f"{fig}.rst").is_file(), fig
+
+
+def test_period_extremes_of_a_linear_oscillator():
+    """The known answer: c3 = c5 = gamma = 0, barrier out of reach, steady state
+    q = A sin(nu tau - phi), A = a / sqrt((1 - nu^2)^2 + (zeta nu)^2); after 400
+    periods of settling the per-period extremes are +-A within the grid bound
+    (pi / N)^2 / 2 (3e-4 relative at N = 128) plus the decayed transient."""
+    from roll.integrate.trajectory import simulate
+    from roll.mapping.bifurcation import period_extremes
+    from roll.params import Numerics
+
+    nu, zeta, a = 0.7, 0.05, 0.05
+    p = RollParams(model="elastic", nu=nu, a=a, e=1.0, zeta=zeta, gamma=0.0, c3=0.0, c5=0.0,
+                   qi=-0.9, q_capsize=5.0)
+    A = a / np.sqrt((1 - nu**2) ** 2 + (zeta * nu) ** 2)
+    num = Numerics(steps_per_period=128)
+    settled = simulate(p, 0.0, 0.0, 400, num, dense=False).strobe[-1]
+    hi, lo = period_extremes(p, [settled[0], np.nan], [settled[1], 0.0], 8, num)
+    assert np.all(np.abs(hi[0] / A - 1.0) < 4e-4), hi[0] / A
+    assert np.all(np.abs(-lo[0] / A - 1.0) < 4e-4), lo[0] / A
+    assert np.all(np.isnan(hi[1])) and np.all(np.isnan(lo[1]))
+
+
+def test_period_extremes_at_the_barrier_are_q_i():
+    """A period with an impact has q_min = q_i exactly (elastic, nu = 0.88, a = 0.06,
+    the period-1 impacting orbit of Fig. 3.10's bifurcation diagram)."""
+    from roll.integrate.trajectory import simulate
+    from roll.mapping.bifurcation import period_extremes
+
+    p = RollParams(model="elastic", nu=0.88, a=0.06, e=1.0)
+    end = simulate(p, 0.0, 0.0, 300, dense=False)
+    hi, lo = period_extremes(p, [end.strobe[-1, 0]], [end.strobe[-1, 1]], 4)
+    tail = simulate(p, float(end.strobe[-1, 0]), float(end.strobe[-1, 1]), 4, dense=False)
+    assert tail.n_impacts == 1  # one impact in these 4 periods (the settled orbit)
+    assert np.sum(lo[0] == p.qi) == 1
+    assert np.all(hi[0] > 0.0) and np.all(lo[0] >= p.qi)

@@ -55,13 +55,17 @@ rule bifurcation_figure:
         report(
             "results/figures/{fig}.png",
             caption="../report/figure.rst",
-            category=lambda w: C.thesis_chapter(DIAGRAMS[w.fig]["thesis"]),
+            category=figure_category,
+            subcategory=figure_subcategory,
+            labels=figure_labels,
         ),
     params:
         thesis=lambda wildcards: DIAGRAMS[wildcards.fig]["thesis"],
         expect=lambda w, input: BIFP.expectations(config, [input.sweep]),
+        capsize_periods=config["basins"]["periods"],
         caption=lambda w: caption_text(w.fig, BIFP.run_note(
-            DIAGRAMS[w.fig], BIF, config["physics"], config["numerics"])),
+            DIAGRAMS[w.fig], BIF, config["physics"], config["numerics"],
+            config["basins"]["periods"])),
     log:
         "results/logs/figures/{fig}.log",
     benchmark:
@@ -105,7 +109,7 @@ rule regime_table:
         claims="results/bifurcation/regime_claims.nc",
         lib=lib_deps("workflow/scripts/regime_table.py"),
     output:
-        report("results/tables/regimes.csv", caption="../report/regimes.rst", category="Tables"),
+        "results/tables/regimes.csv",  # in the report as an HTML table (rule html_table)
     params:
         expect=lambda w, input: BIFP.expectations(config, [input.claims]),
     log:

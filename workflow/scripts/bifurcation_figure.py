@@ -10,4 +10,4 @@ from roll.plots.bifurcation import bifurcation_figure  # noqa: E402
 one_line_errors()
 sm = snakemake  # noqa: F821
 bifurcation_figure(read_input(sm.input.sweep, sm.params.expect[sm.input.sweep]), sm.output[0], sm.params.thesis,
-                   plain_caption(sm.params.caption))
+                   plain_caption(sm.params.caption), capsize_periods=sm.params.capsize_periods)

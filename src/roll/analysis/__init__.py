@@ -7,5 +7,6 @@
 * :mod:`~roll.analysis.zero_one` - the 0-1 test for chaos (Gottwald & Melbourne 2009);
 * :mod:`~roll.analysis.classify` - settings, adaptive settling and the regime decision;
 * :mod:`~roll.analysis.regimes` - the regime vocabulary (no numerics);
-* :mod:`~roll.analysis.spectra` - amplitude spectra and scalograms.
+* :mod:`~roll.analysis.spectra` - amplitude spectra and scalograms;
+* :mod:`~roll.analysis.intervals` - Wilson intervals of measured fractions (no numerics).
 """

@@ -7,7 +7,11 @@ space-filling sample of initial conditions inside the grazing orbit
 (:func:`roll.mapping.sampling.grazing_sample`) is classified by :func:`roll.analysis.classify.classify_batch`
 (bulk integration by :func:`roll.integrate.batch.run_batch`, adaptive settling, a final run
 with the Lyapunov exponent and the 0-1 test); the last ``n_samples`` stroboscopic
-samples q(kT) of each trajectory are kept for the diagram.  Every value is
+samples q(kT) of each trajectory are kept for the diagram, and the response
+amplitude of the thesis's diagrams ("on the plane of response-excitation
+amplitudes", Sec. 3.4.1.1): both extremes of q in each of ``n_samples`` forcing
+periods, from a run that continues the settled trajectory from its last sample
+(:func:`period_extremes`).  Every value is
 computed independently, so a sweep split into pieces and concatenated along the
 parameter is identical to the whole sweep, for any thread count.
 """
@@ -24,7 +28,7 @@ from roll.mapping.sampling import grazing_sample
 from roll.params import Numerics, ParameterError, RollParams, check_periods
 from roll.models import restitution
 
-__all__ = ["SWEEP_PARAMETERS", "bifurcation_sweep", "regime_counts", "onset"]
+__all__ = ["SWEEP_PARAMETERS", "bifurcation_sweep", "period_extremes", "regime_counts", "onset"]
 
 #: Control parameters a sweep may vary.
 SWEEP_PARAMETERS = ("a", "nu")
@@ -53,10 +57,15 @@ def bifurcation_sweep(params: RollParams, parameter: str, values, n_ic: int = 32
         raise ParameterError(f"{parameter}: the sweep needs at least one value", parameter)
     n_samples = check_periods("n_samples", n_samples, 1, settings.lyap_periods + 1)
     z0, dz0 = grazing_sample(params, n_ic, seed)
-    runs = []
+    runs, q_max, q_min = [], [], []
     for v in values:
         p = params.replace(**{parameter: float(v)})  # validates the value's range
-        runs.append(classify_batch(p, z0 + p.qi, dz0, numerics, settings, threads, n_samples))
+        run = classify_batch(p, z0 + p.qi, dz0, numerics, settings, threads, n_samples)
+        runs.append(run)
+        hi, lo = period_extremes(p, run.samples[:, -1, 0], run.samples[:, -1, 1], n_samples,
+                                 numerics)
+        q_max.append(hi)
+        q_min.append(lo)
         if progress is not None:
             progress(1)
 
@@ -74,6 +83,12 @@ def bifurcation_sweep(params: RollParams, parameter: str, values, n_ic: int = 32
             "1", "stroboscopic roll angle q(kT) after settling (NaN: capsized)")),
         "dq": ((P, "ic", "sample"), stack("samples")[..., 1], var_attrs(
             "1", "stroboscopic roll rate q'(kT) after settling (NaN: capsized)")),
+        "q_max": ((P, "ic", "sample"), np.stack(q_max), var_attrs(
+            "1", "largest roll angle q in each of n_samples forcing periods after settling "
+            "(on the RK4 grid; NaN: capsized)")),
+        "q_min": ((P, "ic", "sample"), np.stack(q_min), var_attrs(
+            "1", "smallest roll angle q in each of n_samples forcing periods after settling "
+            "(q_i at an impact; NaN: capsized)")),
         "regime": (per_traj, regime, var_attrs("1", "response regime",
                                             **flag_attrs(range(n_reg), REGIMES))),
         "period": (per_traj, stack("period", np.int16), var_attrs(
@@ -133,6 +148,39 @@ def bifurcation_sweep(params: RollParams, parameter: str, values, n_ic: int = 32
         title=f"bifurcation sweep over {P}, model {params.model}",
     )
     return xr.Dataset(data, coords=coords, attrs=attrs)
+
+
+def period_extremes(params: RollParams, q0, dq0, periods: int,
+                    numerics: Numerics = Numerics()) -> tuple[np.ndarray, np.ndarray]:
+    """Largest and smallest q in each of ``periods`` forcing periods of the runs that
+    start at tau = 0 (forcing phase zero) from each (q0[i], dq0[i]): arrays
+    (n, periods), NaN where q0 is NaN (capsized) or the run capsizes.
+
+    The extremes are taken on the RK4 grid of N points per period, which puts a
+    smooth turning point within (pi / N)^2 / 2 of its value relative to the
+    amplitude (3e-4 at N = 128); a period with an impact has q_min = q_i (the
+    barrier), where the impact puts it exactly."""
+    from roll.integrate.trajectory import simulate  # noqa: PLC0415
+
+    q0 = np.asarray(q0, dtype=float)
+    dq0 = np.asarray(dq0, dtype=float)
+    hi = np.full((q0.size, periods), np.nan)
+    lo = np.full((q0.size, periods), np.nan)
+    N = numerics.steps_per_period
+    for i in range(q0.size):
+        if not (np.isfinite(q0[i]) and np.isfinite(dq0[i])):
+            continue
+        traj = simulate(params, float(q0[i]), float(dq0[i]), periods, numerics)
+        if traj.status != 0:
+            continue
+        q = traj.dense[:, 0]
+        per = np.lib.stride_tricks.sliding_window_view(q, N + 1)[::N][:periods]
+        hi[i] = per.max(axis=1)
+        lo[i] = per.min(axis=1)
+        if traj.impact_time.size:
+            k = np.floor(traj.impact_time / params.period).astype(np.int64)
+            lo[i, np.unique(k[(k >= 0) & (k < periods)])] = params.qi
+    return hi, lo
 
 
 def regime_counts(ds: xr.Dataset, value: float, tol: float = 1e-9) -> dict[str, int]:

@@ -257,14 +257,17 @@ def basin_figure_panels(entry: Mapping, sweeps_by_name: Mapping) -> list[dict]:
 
 
 def sf_figure_panels(entry: Mapping, sweeps_by_name: Mapping) -> list[dict]:
-    """Arguments of :func:`roll.plots.basins.sf_panels`."""
+    """Arguments of :func:`roll.plots.basins.sf_panels`, with the 95 % Wilson interval
+    of every S_f (n_safe of the n_inside grid points)."""
+    from roll.analysis.intervals import wilson_interval  # noqa: PLC0415
     panels = []
     for panel, curves in zip(entry["panels"], sf_panels(entry)):
         cs = []
         for c in curves:
             ds = sweeps_by_name[sweep_name(c["model"], c["nu"], c["e"])]
-            cs.append(dict(a=ds.a.values, sf=ds.stability_fraction.values,
-                           se=ds.stability_fraction_stderr.values, label=c["label"]))
+            lo, hi = wilson_interval(ds.n_safe.values, int(ds.attrs["n_inside"]))
+            cs.append(dict(a=ds.a.values, sf=ds.stability_fraction.values, lo=lo, hi=hi,
+                           label=c["label"]))
         nus = {format_number(c["nu"]) for c in curves}
         title = panel.get("title") or (f"nu = {nus.pop()}" if len(nus) == 1 else "")
         panels.append(dict(title=title, curves=cs))
@@ -320,7 +323,7 @@ def by_name(paths, expect: Mapping | None = None) -> dict:
 
 #: Variables each consumer of a basin-stage dataset needs, by results/ folder.
 NEEDED = {"basins": ["basin", "z0", "dz0", "stability_fraction"],
-          "sf": ["stability_fraction", "stability_fraction_stderr"],
+          "sf": ["stability_fraction", "n_safe"],
           "maps": ["stability_fraction", "erosion_onset", "full_erosion", "erosion_recovery"],
           "convergence": ["sf_vs_periods", "sf_vs_grid_n", "sf_vs_steps_per_period"]}
 

@@ -27,7 +27,7 @@ __all__ = ["diagram_params", "sweep_values", "check", "check_block", "targets",
            "dataset_expectation", "expectations"]
 
 #: Variables a diagram (roll.plots.bifurcation) and the regime table read.
-SWEEP_NEEDED = ["regime", "q", "rollover_fraction", "lyapunov"]
+SWEEP_NEEDED = ["regime", "q", "q_max", "q_min", "capsize_time", "rollover_fraction", "lyapunov"]
 CLAIMS_FILE = "results/bifurcation/regime_claims.nc"
 CLAIMS_NEEDED = ["regime", "period", "lyapunov", "settle_periods"]
 
@@ -130,8 +130,10 @@ def _fmt(x) -> str:
     return f"{float(x):g}"
 
 
-def run_note(entry: Mapping, block: Mapping, physics: Mapping, numerics: Mapping) -> str:
-    """One RST sentence with the parameters a diagram was made with (from the config)."""
+def run_note(entry: Mapping, block: Mapping, physics: Mapping, numerics: Mapping,
+             capsize_periods: int | None = None) -> str:
+    """One RST sentence with the parameters a diagram was made with (from the config);
+    ``capsize_periods``: the capsize horizon of panel (c) (the basin figures')."""
     s = _settings(block)
     sweep = entry["sweep"]
     fixed = "nu" if sweep == "a" else "a"
@@ -146,7 +148,10 @@ def run_note(entry: Mapping, block: Mapping, physics: Mapping, numerics: Mapping
         f"orbit, seed {int(block['seed'])}), {int(numerics['steps_per_period'])} RK4 steps per "
         f"period; adaptive settling up to {s.settle_max} periods, then {s.lyap_periods} periods "
         f"for the Lyapunov exponent (chaotic above {_fmt(s.chaos_threshold)} per period), the 0-1 "
-        f"test and the last {int(block['n_samples'])} stroboscopic samples shown."
+        f"test and the last {int(block['n_samples'])} stroboscopic samples (and as many periods "
+        f"of extremes) shown"
+        + (f"; capsize horizon of panel (c): {int(capsize_periods)} forcing periods, as in the "
+           "basin figures." if capsize_periods is not None else ".")
     )
 
 

@@ -82,14 +82,16 @@ def basin_panels(panels: Sequence[dict], out, thesis_figure, caption, ncols=2):
 
 def sf_panels(panels: Sequence[dict], out, thesis_figure, caption, ncols=1):
     """Stability fraction against a.  Each panel ``{"title", "curves": [{"a", "sf",
-    "se", "label"}]}``; error bars are the sampling standard errors."""
+    "lo", "hi", "label"}]}``; error bars are the 95 % Wilson intervals [lo, hi] of the
+    grid's sampling error (which do not vanish at S_f = 0 or 1)."""
     panels = list(panels)
     handles = {}
 
     def draw(ax, i):
         for j, c in enumerate(panels[i]["curves"]):
             st = style.series_style(j)
-            h = ax.errorbar(c["a"], c["sf"], yerr=c["se"], color=st["color"],
+            err = np.vstack([np.asarray(c["sf"]) - c["lo"], np.asarray(c["hi"]) - c["sf"]])
+            h = ax.errorbar(c["a"], c["sf"], yerr=err, color=st["color"],
                             linestyle=st["linestyle"], lw=1.0, elinewidth=0.6, capsize=1.5,
                             label=c["label"])
             handles.setdefault(c["label"], h)

@@ -68,8 +68,11 @@ def plot_dataset(ds, out, caption: str | None = None, kind: str | None = None) -
                      full=ds.full_erosion.values, a=ds.a.values, sf=ds.stability_fraction.values)
         return bp.boundary_figure([model], out, "roll plot", caption)
     if kind == "sf":
-        curve = dict(a=ds.a.values, sf=ds.stability_fraction.values,
-                     se=ds.stability_fraction_stderr.values, label=_label(ds))
+        from roll.analysis.intervals import wilson_interval  # noqa: PLC0415
+
+        lo, hi = wilson_interval(ds.n_safe.values, int(at["n_inside"]))
+        curve = dict(a=ds.a.values, sf=ds.stability_fraction.values, lo=lo, hi=hi,
+                     label=_label(ds))
         return bp.sf_panels([dict(title=rf"$\nu = {float(at['nu']):g}$", curves=[curve])], out,
                             "roll plot", caption)
     sweep = "a" in ds.basin.dims

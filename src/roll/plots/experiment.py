@@ -253,8 +253,9 @@ def reduction_figure(predictions: Sequence[xr.Dataset], sensitivity: xr.Dataset 
                      thesis: str, caption: str, thesis_points=THESIS_PREDICTIONS):
     """% reduction of the maximum positive roll against the impact angle (Fig. 5.26):
     (a) at the calibrated wave amplitude for every motor speed and restitution law
-    given (black 2.4, grey 2.8 rad/s as in the thesis; capsized runs marked at the
-    top), with the thesis's two reported points; (b) the same at reduced wave
+    given (black 2.4, grey 2.8 rad/s as in the thesis; a capsized run has no steady
+    maximum: it is left off the line and marked x / + on the top line), with the
+    thesis's two reported points; (b) the same at reduced wave
     amplitudes (``sensitivity``)."""
     colours = {2.4: "#000000", 2.8: "#888888", 2.2: style.CYCLE[0]}
     n = 2 if sensitivity is not None else 1
@@ -267,11 +268,12 @@ def reduction_figure(predictions: Sequence[xr.Dataset], sensitivity: xr.Dataset 
                 ms = float(ds.attrs["motor_speed"])
                 law = ds.attrs["law"]
                 b = ds["barrier"].values[1:]
-                r = ds["reduction"].values[1:]
+                cap = ds["status"].values[1:] != 0
+                # a capsized run has no steady maximum, hence no reduction: not on the line
+                r = np.where(cap, np.nan, ds["reduction"].values[1:])
                 ls = "-" if law == "constant" else "--"
                 ax.plot(b, r, ls, marker="o", color=colours.get(ms, style.CYCLE[3]),
                         label=rf"$N_m$ = {ms:g} rad/s, {law} $e$")
-                cap = ds["status"].values[1:] != 0
                 dx = 0.6 * (j - 0.5 * (n_series - 1))  # side by side, not on top of each other
                 ax.plot(b[cap] + dx, np.full(cap.sum(), top), linestyle="none",
                         marker="x" if law == "constant" else "+", markersize=7,
@@ -283,6 +285,8 @@ def reduction_figure(predictions: Sequence[xr.Dataset], sensitivity: xr.Dataset 
                         linestyle="none", marker="s", markersize=6, markerfacecolor="none",
                         color=colours.get(ms, "k"), label=f"thesis, $N_m$ = {ms:g} rad/s")
             ax.set_ylim(min(-50.0, ax.get_ylim()[0]), top + 8)
+            ticks = [t for t in ax.get_yticks() if ax.get_ylim()[0] <= t < top - 10]
+            ax.set_yticks(ticks + [top], [f"{t:g}".replace("-", "\u2212") for t in ticks] + ["capsized"])
         else:
             s = sensitivity
             for i, law in enumerate(s["law"].values):
@@ -297,7 +301,7 @@ def reduction_figure(predictions: Sequence[xr.Dataset], sensitivity: xr.Dataset 
         ax.legend(fontsize=6, loc="upper center", bbox_to_anchor=(0.5, -0.2),  # below the axes
                   ncols=3)
 
-    titles = ["calibrated wave amplitude (x, + at 100 %: capsized)",
+    titles = ["calibrated wave amplitude (x, +: capsized runs, which have no reduction)",
               "" if sensitivity is None else
               rf"$N_m$ = {sensitivity.attrs['motor_speed']:g} rad/s, reduced wave amplitude "
               "(solid: constant e, dashed: eq. 5.23)"]
