@@ -13,12 +13,24 @@ shared.  It checks that the lane kernel (1 and 2 threads) and the scalar kernel
 give identical capsize flags (and identical everything else) on W.  Numbers are
 printed, not asserted.
 
-    python -m roll.bench [--repeat 3] [--lane-width 64] [--scipy 20]
+    python -m roll.bench [--repeat 3] [--lane-width 64] [--scipy 20] [--limit PATH]
+
+With the hand-written C lockstep loop of the performance issue
+(``../shared/bench/limit.py`` beside the repository, or ``--limit PATH``; it needs
+gcc) the elastic case is also run by that C loop on the same initial conditions, in
+the same process and sitting, and the ratio C time / lanes time is printed (1.0:
+as fast as the C loop); for every model the ratio of its lane rate to elastic's and
+the 2-thread speed-up are printed beside it.  The C loop is not part of roll: it is
+loaded from where it lies, never copied.
 """
 from __future__ import annotations
 
 import argparse
+import importlib.util
+import os
+import shutil
 import time
+from pathlib import Path
 
 import numpy as np
 
@@ -77,6 +89,34 @@ def scipy_dop853(params: RollParams, q0, dq0, periods: int) -> tuple[float, np.n
     return time.perf_counter() - t0, caps
 
 
+#: Where the performance issue's C reference usually lies: beside the repository.
+DEFAULT_LIMIT = Path(__file__).resolve().parents[3] / "shared" / "bench" / "limit.py"
+
+
+def load_limit(path):
+    """The C-reference module ``limit.py`` at ``path`` (its ``build``, ``run_c``), or
+    (None, reason) when it or gcc is missing."""
+    path = Path(path)
+    if not path.is_file():
+        return None, f"{path} not found (pass --limit PATH)"
+    if shutil.which("gcc") is None:
+        return None, "gcc not found"
+    spec = importlib.util.spec_from_file_location("roll_bench_limit", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod, ""
+
+
+def c_reference(limit, z0, w0, periods: int, repeat: int) -> float:
+    """Best time of the C lockstep loop of ``limit`` on (z0, z0') over ``periods``
+    periods at 128 steps per period (one thread)."""
+    lib = limit.build()
+    z0 = np.ascontiguousarray(z0, dtype=float)
+    w0 = np.ascontiguousarray(w0, dtype=float)
+    return min(limit.run_c(lib, z0, w0, nper=periods, nsub=128)[0]
+               for _ in range(max(1, repeat)))
+
+
 def main(argv=None) -> int:
     """Run the benchmark (command line in ``argv``); prints, returns 0."""
     ap = argparse.ArgumentParser(prog="python -m roll.bench", description=__doc__.split("\n\n")[0])
@@ -88,7 +128,12 @@ def main(argv=None) -> int:
                     help="runs per kernel, the best time is kept (default 3)")
     ap.add_argument("--lane-width", type=int, default=DEFAULT_LANE_WIDTH,
                     help=f"lanes per block of the lane kernel (default {DEFAULT_LANE_WIDTH})")
+    ap.add_argument("--limit", default=os.environ.get("ROLL_BENCH_LIMIT", str(DEFAULT_LIMIT)),
+                    help="the C reference limit.py of the performance issue (default: "
+                         "../shared/bench/limit.py beside the repository)")
     args = ap.parse_args(argv)
+    limit, why = load_limit(args.limit)
+    elastic_rate = None
     N = 128
     num = Numerics(N)
     for model in args.models.split(","):
@@ -124,6 +169,19 @@ def main(argv=None) -> int:
             print(f"  {label:18s} {sps:12.3e} RK4 steps/s {tps:10.1f} traj/s "
                   f"({sps / base[0]:5.2f}x scalar)")
         print(f"  lanes == scalar on W (capsize flags, times, impacts, final states): {same}")
+        one, two = rows["lanes, 1 thread"][0], rows["lanes, 2 threads"][0]
+        print(f"  2 threads / 1 thread: {two / one:.2f}x (target >= 1.8x)")
+        if model == "elastic":
+            elastic_rate = one
+            if limit is None:
+                print(f"  C lockstep reference: not run ({why})")
+            else:
+                t_c = c_reference(limit, q0 - P.qi, dq0, args.periods, args.repeat)
+                t_l = len(q0) / rows["lanes, 1 thread"][1]
+                print(f"  C lockstep reference (limit.py, 1 thread): {t_c:.3f} s against lanes "
+                      f"{t_l:.3f} s: ratio C/lanes = {t_c / t_l:.2f} (target >= 0.8)")
+        elif elastic_rate is not None:
+            print(f"  lanes rate / elastic's: {one / elastic_rate:.2f} (target >= 0.8)")
         if args.scipy:
             k = min(args.scipy, len(q0))
             idx = np.linspace(0, len(q0) - 1, k).astype(int)
