@@ -196,8 +196,8 @@ BAD = [
      "steps_per_period is 128"),
     ("default_config_in_smoke", SF_M1, _default_config_file, "grid_n is"),
     ("other_numerics_hash", SF_M1, _other_numerics, "numerics.max_events_per_step = 128"),
-    ("missing_variable", SF_M1, _edited(SF_G, lambda ds: ds.drop_vars("stability_fraction_stderr")),
-     "no variable stability_fraction_stderr"),
+    ("missing_variable", SF_M1, _edited(SF_G, lambda ds: ds.drop_vars("n_safe")),
+     "no variable n_safe"),
     ("no_input_hash", SF_M1, _edited(SF_G, _unset("input_hash")), "without roll provenance"),
     ("directory", SF_M1, lambda d: Path(d).mkdir(), "no such file"),
 ]

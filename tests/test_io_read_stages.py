@@ -21,6 +21,7 @@ import xarray as xr
 from roll.checks import DatasetError, read_input
 from roll.io import input_hash, read_netcdf, write_netcdf
 from roll.pipeline import basins as BF
+from roll.pipeline.common import hashed_inputs
 from roll.pipeline import bifurcation as BIFP
 from roll.pipeline import eqdamp as EQ
 from roll.pipeline import experiment as EXP
@@ -72,7 +73,7 @@ def _eqdamp_run(smoke, run):
     def make(dst):
         ds = _tiny(qi=args["qi"], nu=args["nu"], a=args["a"], e=args["e"],
                    periods=args["periods"], steps_per_period=64)
-        write_netcdf(ds, dst, inputs={**args, **smoke["physics"], **smoke["numerics"]})
+        write_netcdf(ds, dst, inputs=hashed_inputs(args, smoke["physics"], smoke["numerics"]))
     return make
 
 

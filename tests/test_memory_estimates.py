@@ -2,7 +2,7 @@
 the peak resident memory measured for the same runs: an estimate must not be below
 the measured peak (a run it admits must fit) and at most twice it (a run it refuses
 must really be large).  Each case runs in its own process; the peak is that
-process's ru_maxrss.  Sizes are chosen so the arrays (100-600 MiB) dominate the
+process's VmHWM.  Sizes are chosen so the arrays (100-600 MiB) dominate the
 process's own ~220 MiB."""
 from __future__ import annotations
 
@@ -15,15 +15,19 @@ import pytest
 
 from roll.params import RollParams
 
+# VmHWM (the peak resident memory of this process image), not ru_maxrss: Linux keeps
+# ru_maxrss across fork and exec, so a child of a large pytest process would report
+# the parent's size.
 PROBE = """
-import json, resource, sys
+import json, sys
 from roll.cli import main
 try:
     main(sys.argv[1:] + ["--quiet"])
 except SystemExit as exc:
     if exc.code:
         raise
-print(json.dumps(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024))
+hwm = next(line for line in open("/proc/self/status") if line.startswith("VmHWM:"))
+print(json.dumps(int(hwm.split()[1]) * 1024))
 """
 
 

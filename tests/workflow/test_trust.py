@@ -61,7 +61,9 @@ def test_changing_one_study_parameter_reruns_only_its_jobs(smoke_run):
         planned = {line.split()[1].rstrip(":") for line in text.splitlines()
                    if line.startswith(("rule ", "localrule "))}
         assert "basin_sweep_sf" in planned, planned  # one job per sweep in the smoke config
-        allowed = {"basin_sweep_sf", "basin_figure", "basin_thresholds", "claims", "all"}
+        # html_table: the report's HTML view of the changed thresholds table
+        allowed = {"basin_sweep_sf", "basin_figure", "basin_thresholds", "html_table", "claims",
+                   "all"}
         assert planned <= allowed, planned - allowed
         assert "wildcards: fig=fig3_09" not in text  # basin panels are not S_f sweeps
     finally:

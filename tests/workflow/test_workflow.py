@@ -126,7 +126,11 @@ def test_numba_kernels_imports_only_what_its_users_import(repo):
     for block in output(res).split("\nrule ")[1:]:
         rule = block.split(":", 1)[0]
         line = next((l for l in block.splitlines() if l.startswith("    input: ")), "")
-        inputs.setdefault(rule, set(line[len("    input: "):].split(", ")))
+        files = line[len("    input: "):].split(", ")
+        # library inputs are absolute paths (any working directory): compare them
+        # relative to the copy
+        inputs.setdefault(rule, {Path(f).relative_to(repo).as_posix() if Path(f).is_absolute()
+                                 and Path(f).is_relative_to(repo) else f for f in files})
     kernels = "results/cache/numba_kernels.json"
     users = {rule for rule, files in inputs.items() if kernels in files}
     assert {"basin_sweep", "basin_sweep_sf", "map_sweep", "convergence", "bifurcation_sweep",
