@@ -1,5 +1,5 @@
 """Studies (roll.pipeline.config): a study of another ship is read alone, plans only
-what it asks for, writes only under its own folder studies/<study>/, evaluates no
+what it asks for, writes only under its own folder results/<study>/, evaluates no
 thesis claim; the thesis stays the default; `snakemake -d OTHER_DIR` works."""
 from __future__ import annotations
 
@@ -53,6 +53,7 @@ def test_study_from_a_configfile_that_names_it(repo, tmp_path):
 @pytest.mark.parametrize("value, words", [
     ("study=nope", ["study: no study 'nope'", "grace2012", "example_ship"]),
     ("study=Bad-Name", ["study: 'Bad-Name' is not a study name"]),
+    ("study=figures", ["study: 'figures' is the name of a folder of the thesis's results/"]),
 ])
 def test_bad_study_one_line(repo, value, words):
     res = snakemake(repo, "-n", "--config", value)
@@ -66,7 +67,7 @@ def test_bad_study_one_line(repo, value, words):
 
 def test_study_run_writes_only_under_its_folder(repo, tmp_path):
     """The whole example study on small grids: every output under
-    studies/example_ship/, nothing in the thesis's results/ or .snakemake/."""
+    results/example_ship/, nothing in the thesis's results/ or .snakemake/."""
     small = tmp_path / "small.yaml"
     small.write_text(yaml.safe_dump(SMALL))
     before = {p for p in repo.rglob("*") if p.is_file()}
@@ -74,20 +75,23 @@ def test_study_run_writes_only_under_its_folder(repo, tmp_path):
     assert res.returncode == 0, output(res)
     new = {p.relative_to(repo).as_posix() for p in repo.rglob("*") if p.is_file()} \
         - {p.relative_to(repo).as_posix() for p in before}
-    outside = sorted(p for p in new if not p.startswith("studies/example_ship/")
+    outside = sorted(p for p in new if not p.startswith("results/example_ship/")
                      and not p.startswith(".numba_cache/") and not p.startswith(".snakemake/log/")
                      and "__pycache__" not in p)
     assert outside == [], outside
-    figures = sorted(p for p in new if p.startswith("studies/example_ship/results/figures/"))
+    figures = sorted(p for p in new if p.startswith("results/example_ship/results/figures/"))
     assert [Path(p).stem for p in figures] == sorted(
         yaml.safe_load((repo / "config/studies/example_ship.yaml").read_text())["figures"])
-    assert not (repo / "results").exists()
-    assert (repo / "studies/example_ship/.snakemake/metadata").is_dir()
-    assert not any(p.startswith("studies/example_ship/results/report/") for p in new)
+    from roll.pipeline.config import THESIS_RESULT_FOLDERS
+
+    made = {p.name for p in (repo / "results").iterdir()}  # (a dry run makes its study's)
+    assert "example_ship" in made and not made & THESIS_RESULT_FOLDERS, made
+    assert (repo / "results/example_ship/.snakemake/metadata").is_dir()
+    assert not any(p.startswith("results/example_ship/results/report/") for p in new)
     # the default caption of a figure without a caption file, in the PNG
     from PIL import Image
 
-    meta = Image.open(repo / "studies/example_ship/results/figures/ship_basins.png").info
+    meta = Image.open(repo / "results/example_ship/results/figures/ship_basins.png").info
     assert "basins of the study example_ship" in meta["Description"], meta
     # a second run has nothing to do
     res = snakemake(repo, "-n", *STUDY, "--configfile", str(small))
@@ -104,3 +108,16 @@ def test_thesis_dry_run_from_another_directory(repo, tmp_path):
     assert res.returncode == 0, output(res)
     stats = job_stats(output(res))
     assert stats["claims"] == 1 and stats["all"] == 1 and sum(stats.values()) > 150
+
+
+def test_thesis_writes_only_into_its_result_folders(repo):
+    """Every output of the thesis study (smoke config, dry run of everything) lies in
+    one of THESIS_RESULT_FOLDERS, the names a study may not take."""
+    import re
+
+    from roll.pipeline.config import THESIS_RESULT_FOLDERS
+
+    res = snakemake(repo, "-n", "--forceall", "--configfile", "config/smoke.yaml")
+    assert res.returncode == 0, output(res)
+    folders = set(re.findall(r"\bresults/([A-Za-z0-9_]+)/", output(res)))
+    assert folders and folders <= THESIS_RESULT_FOLDERS, folders - THESIS_RESULT_FOLDERS

@@ -79,7 +79,7 @@ check_config(C.check_config_files, [*workflow.configfiles, *workflow.overwrite_c
 
 # Studies (roll.pipeline.config): the thesis replication (the default), or a study
 # of your own, read alone (not over config/config.yaml) and run in its own folder
-# studies/<study>/ (unless -d names another), where its results/ and .snakemake are.
+# results/<study>/ (unless -d names another), where its results/ and .snakemake are.
 STUDY, _study_config = check_config(CFG.study_config, config,
                                     workflow.config_settings.overwrite_config,
                                     workflow.overwrite_configfiles, REPO)

@@ -22,7 +22,7 @@ properties:
       The study this config belongs to (roll.pipeline.config): grace2012, the thesis
       replication (config/config.yaml, the default), or a study of your own, read alone
       from config/studies/<study>.yaml (`--config study=NAME`) or from a --configfile that
-      sets it, with its outputs under studies/<study>/.
+      sets it, with its outputs under results/<study>/ (its working directory).
     type: string
     pattern: "^[a-z][a-z0-9_]{0,40}$"
     default: grace2012

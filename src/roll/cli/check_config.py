@@ -51,4 +51,4 @@ def run(args, ui: c.Reporter):
         names = " + ".join(["config/config.yaml", *args.files])
         return None, f"{names}: valid ({n_fig} figures)"
     return None, (f"study {study} ({' + '.join(args.files)}): valid ({n_fig} figures; outputs "
-                  f"under studies/{study}/)")
+                  f"under results/{study}/)")

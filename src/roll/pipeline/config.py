@@ -11,7 +11,7 @@ is a study by itself.  Keys the study leaves out take the schema's defaults (the
 physics of the thesis ship, the numerics, the basin settings); it has no
 equivalent-damping or chapter-5 stage unless it declares one, and it is never
 compared with the thesis's claims.  Its outputs live in its own working
-directory, :func:`study_dir` (``studies/NAME/``), with the thesis's layout inside
+directory, :func:`study_dir` (``results/NAME/``), with the thesis's layout inside
 (``results/figures/...``) and its own ``.snakemake``, so it never touches another
 study's files and two studies can run at once.
 
@@ -40,6 +40,12 @@ from roll.pipeline.common import (THESIS_STUDY, check_config_files, check_global
 STUDIES = Path("config") / "studies"
 #: A study name: a folder name that is safe everywhere.
 STUDY_NAME = re.compile(r"^[a-z][a-z0-9_]{0,40}$")
+#: The folders of the thesis study's results/: no study may be named like one, so a
+#: study's folder results/NAME/ never mixes with them (tests/workflow/test_studies.py
+#: checks that the thesis writes nowhere else).
+THESIS_RESULT_FOLDERS = frozenset({
+    "basins", "benchmarks", "bifurcation", "cache", "convergence", "eqdamp", "experiment",
+    "figures", "logs", "maps", "report", "search", "sf", "sims", "tables"})
 #: The config file of the Snakefile (``configfile:``), relative to the workflow directory.
 BASE_CONFIG = Path("config") / "config.yaml"
 SCHEMA = Path("workflow") / "schemas" / "config.schema.yaml"
@@ -118,7 +124,7 @@ def default_caption(config: Mapping, name: str) -> str:
 def study_dir(workflow_dir, name: str) -> Path:
     """The working directory of study ``name`` (the thesis: the workflow directory)."""
     root = Path(workflow_dir)
-    return root if name == THESIS_STUDY else root / "studies" / name
+    return root if name == THESIS_STUDY else root / "results" / name
 
 
 def available_studies(workflow_dir) -> list[str]:
@@ -142,6 +148,10 @@ def study_config(config: Mapping, overwrite: Mapping, configfiles: Sequence,
         raise ParameterError(f"study: {name!r} is not a study name (allowed: lower-case "
                              "letters, digits and _, starting with a letter, at most 41)",
                              "study")
+    if name in THESIS_RESULT_FOLDERS:
+        raise ParameterError(f"study: {name!r} is the name of a folder of the thesis's results/ "
+                             f"(allowed: any other name; taken: "
+                             f"{', '.join(sorted(THESIS_RESULT_FOLDERS))})", "study")
     if name == THESIS_STUDY:
         return name, None
     root = Path(workflow_dir)
