@@ -278,7 +278,10 @@ def test_report_renders_in_chromium(report, smoke_run, tmp_path):
         assert browser.js(CLICK_ROW.format(label=json.dumps("claims")))
         browser.wait_for("!!document.querySelector('iframe[src^=\"data:text/html\"]')")
         frame = browser.frame_context("data:text/html")
-        rows = browser.wait_for("document.querySelectorAll('tbody tr').length", context=frame)
+        # the frame parses its (240 kB) table progressively: wait for the document to be
+        # complete, then count
+        browser.wait_for("document.readyState === 'complete'", context=frame)
+        rows = browser.js("document.querySelectorAll('tbody tr').length", context=frame)
         assert rows == counts["total"]
         status = browser.js("[...document.querySelectorAll('tbody tr')].map(r => r.className)",
                             context=frame)

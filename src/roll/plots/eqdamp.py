@@ -284,11 +284,7 @@ def surface_figure(surfaces: Mapping[str, xr.Dataset], qi: float, out, thesis_fi
             mesh = ax.pcolormesh(e, nu, np.ma.masked_invalid(z), cmap=cmap, vmin=0.0,
                                  vmax=zmax, shading="nearest")
             _capsized_cells(ax, e, nu, z)
-            ax.set_xlabel(r"$e$ (1)")
-            ax.set_ylabel(r"$\nu$ (1)")
-            ax.xaxis.set_major_locator(mpl.ticker.MaxNLocator(4))
-            style.title_panel(ax, _panel_title(ds, r, error, window), i, len(axes),
-                              fontsize=7.5)
+            _label_panel(ax, _panel_title(ds, r, error, window), i, len(axes))
             capsized |= bool(np.any(~np.isfinite(z)))
             i += 1
     cb = fig.colorbar(mesh, ax=axes, shrink=0.8, label="error (%)", extend="max")
@@ -300,6 +296,14 @@ def surface_figure(surfaces: Mapping[str, xr.Dataset], qi: float, out, thesis_fi
                  rf"$(z_0, z_0') = ({first.attrs['z0']:g}, {first.attrs['dz0']:g})$, "
                  f"{int(first.attrs['periods'])} periods", fontsize=8)
     return style.save(fig, out, thesis_figure, caption)
+
+
+def _label_panel(ax, title: str, i: int, n: int) -> None:
+    """Axis labels, tick density and title of one (e, nu) error panel."""
+    ax.set_xlabel(r"$e$ (1)")
+    ax.set_ylabel(r"$\nu$ (1)")
+    ax.xaxis.set_major_locator(mpl.ticker.MaxNLocator(4))
+    style.title_panel(ax, title, i, n, fontsize=7.5)
 
 
 def contour_figure(surfaces: Mapping[str, xr.Dataset], qi: float, out, thesis_figure: str,
@@ -333,11 +337,7 @@ def contour_figure(surfaces: Mapping[str, xr.Dataset], qi: float, out, thesis_fi
                 jj, kk = np.nonzero(fl > floor_threshold)
                 ax.plot(e[kk], nu[jj], linestyle="none", marker="x", markersize=3.5,
                         markeredgewidth=0.8, color=style.CYCLE[1], zorder=5)
-            ax.set_xlabel(r"$e$ (1)")
-            ax.set_ylabel(r"$\nu$ (1)")
-            ax.xaxis.set_major_locator(mpl.ticker.MaxNLocator(4))
-            style.title_panel(ax, _panel_title(ds, r, error, window), i, len(axes),
-                              fontsize=7.5)
+            _label_panel(ax, _panel_title(ds, r, error, window), i, len(axes))
             capsized |= bool(np.any(~np.isfinite(z)))
             i += 1
     cb = fig.colorbar(cs, ax=axes, shrink=0.8, label="error (%)", ticks=bounds[::2])
