@@ -54,6 +54,15 @@ def _status_note(ds: xr.Dataset, i: int) -> str | None:
     return f"{word} at t = {float(ds['t_end'].values[i]):.1f} s"
 
 
+def _spectrum_note(ds: xr.Dataset, i: int) -> str | None:
+    """The status note of a spectrum panel: a run that capsized before the steady
+    window begins is drawn from its transient record, and the note says so."""
+    note = _status_note(ds, i)
+    if note is not None and float(ds["t_end"].values[i]) < float(ds.attrs["t_steady"]):
+        note += f": spectrum of the transient 0-{float(ds['t_end'].values[i]):.1f} s"
+    return note
+
+
 def _note(ax, text, corner="upper"):
     y, va = (0.97, "top") if corner == "upper" else (0.03, "bottom")
     ax.text(0.97, y, text, transform=ax.transAxes, ha="right", va=va, fontsize=7, zorder=10,
@@ -141,7 +150,7 @@ def fft_figure(ds: xr.Dataset, out, thesis: str, caption: str, show_s=None, case
 
     return _panels(len(cases), draw, [case_title(ds, i) for i in cases],
                    r"frequency $\omega$ (rad/s)", r"amplitude $|\Phi|$ (deg)", out, thesis,
-                   caption, ncols, [_status_note(ds, i) for i in cases])
+                   caption, ncols, [_spectrum_note(ds, i) for i in cases])
 
 
 def phase_figure(ds: xr.Dataset, out, thesis: str, caption: str, show_s=None, cases=None,
