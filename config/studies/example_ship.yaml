@@ -51,9 +51,8 @@ figures:
     model: model2
     nu: 0.9
     e: 0.8
-    periods: 200
-    transient: 150
-    window: [170, 200]
+    periods: 200             # recorded after the regime classifier's settling time
+    window: [170, 200]       # periods of that record shown in the time history
     panels:
       - {a: 0.06, z0: 0.01, dz0: 0.01, label: "Model 2, $e = 0.8$"}
       - {a: 0.12, z0: 0.01, dz0: 0.01, label: "Model 2, $e = 0.8$"}

@@ -31,7 +31,7 @@ P4 = {"regime": "multi_periodic", "period": 4, "impacts_per_cycle": 2}
 
 def entry(kind="time_history", panels=None, **kw):
     e = {"kind": kind, "thesis": "3.5", "model": "elastic", "nu": 0.88, "e": 1.0,
-         "periods": 40, "transient": 20, "window": None, "ncols": 2,
+         "periods": 40, "transient": 0, "window": None, "ncols": 2,
          "panels": panels or [{"a": 0.094, "search": P4}]}
     e.update(kw)
     return e
@@ -113,9 +113,15 @@ def test_panel_record_continues_the_run_exactly(search_094):
     S = int(search_094.attrs["settle_periods"])
     ds = panel_dataset(p, search_094, 40)
     assert ds.attrs["record_start_period"] == S and ds.attrs["search_found"] == 1
+    # the record is the window the classifier classified: it starts at the settling
+    # time, on the run's own time axis, and carries the search's classification
+    assert int(ds["period"].values[0]) == S and ds.attrs["transient"] == S
+    assert float(ds["tau"].values[0]) == pytest.approx(S * p.period, rel=1e-12)
+    assert ds.attrs["regime"] == search_094.attrs["chosen_regime"]
     full = simulate(p, p.qi + search_094.attrs["z0"], search_094.attrs["dz0"], S + 40,
                     dense=False)
-    # bit for bit: the record is the same run, restarted from the settled native state
+    # bit for bit (elastic impact: the classifier's restarts from the physical state
+    # are exact): the record is the same run as one uninterrupted integration
     np.testing.assert_array_equal(ds["q_strobe"].values, full.strobe[S:, 0])
     np.testing.assert_array_equal(ds["dq_strobe"].values, full.strobe[S:, 1])
     # and it shows the target: period 4 in the stroboscopic samples
@@ -133,7 +139,7 @@ def test_searched_cases_are_named_and_checked():
     (case,) = F.figure_cases(entry(), PHYSICS, NUMERICS, SEARCH)
     assert F.is_search_case(case) and "z0" not in case
     assert F.case_name(case) == \
-        "elastic_nu0.88_a0.094_e1_Smulti_periodic-k4-i2-n48-s0_P40_N128_M256"
+        "elastic_nu0.88_a0.094_e1_Smulti_periodic-k4-i2-n48-s0_R40_N128_M256"
     assert F.search_name(case) == "elastic_nu0.88_a0.094_e1_Smulti_periodic-k4-i2-n48-s0_N128_M256"
     assert "periods" not in F.search_params(case)
     args = search_arguments(case)
@@ -196,19 +202,24 @@ def test_overlay_deviations_cross_check_the_models(tmp_path):
 
 def test_combined_figure_and_search_notes(tmp_path, search_094):
     p = RollParams(model="elastic", nu=0.88, a=0.094)
-    ds = F.steady_state(panel_dataset(p, search_094, 40), 20)
     e = entry()
+    ds = F.drawn_record(panel_dataset(p, search_094, 40), e)
+    S = int(search_094.attrs["settle_periods"])
+    assert int(ds["period"].values[0]) == S  # drawn whole: the record is the settled window
     titles = F.panel_titles(e, [ds])
-    assert "period-4, 2 impacts per 4 T" in titles[0] and "(z_0, z_0') = (0.76" in titles[0]
+    assert titles[0].endswith(f"\nperiod-4, 2 impacts per 4 T; {S:,} periods discarded")
+    assert "(z_0, z_0') = (0.76" in titles[0]
     note = F.data_note(e, [ds])
-    assert note.startswith("Initial-condition search") and "candidate 8 of 48" in note
+    assert note.startswith("Regimes as classified") and "candidate 8 of 48" in note
+    assert f"(a) period-4, 2 impacts per 4 T, classified after {S:,} periods" in note
     lost = ds.assign_attrs(search_found=0)
-    assert "not found (48 ICs); shown: period-4" in F.panel_titles(e, [lost])[0]
+    assert "not found (48 ICs); shown:\nperiod-4" in F.panel_titles(e, [lost])[0]
     assert "was NOT found among 48" in F.data_note(e, [lost])
     comb = entry("combined", panels=[{"a": 0.094, "search": P4, "label": "Elastic"}])
     kw = F.plot_arguments(comb, [ds], "Thesis Figure 4.2.")
     assert kw["labels"][0].startswith("Elastic\n")
-    assert kw["caption"].startswith("Thesis Figure 4.2. Initial-condition search")
+    assert kw["caption"].startswith("Thesis Figure 4.2. Regimes as classified")
+    assert "Initial-condition search (seeded grazing-orbit sample" in kw["caption"]
     out = response.FIGURES["combined"](out=tmp_path / "fig4_02.png", **kw)
     assert out.stat().st_size > 20_000
 

@@ -13,10 +13,10 @@ pytestmark = pytest.mark.workflow
 from conftest import copy_repo, job_stats, output, snakemake  # noqa: E402
 
 STUDY = ("--config", "study=example_ship")
-#: rule -> jobs of config/studies/example_ship.yaml: 5 figures, 2 runs, 1 basin sweep,
+#: rule -> jobs of config/studies/example_ship.yaml: 5 figures, 2 settled runs, 1 basin sweep,
 #: 2 S_f sweeps, the thresholds table (and its HTML table for the report) and the
 #: kernel cache
-EXPECTED = {"numba_kernels": 1, "simulate": 2, "unperturbed_orbits": 1,
+EXPECTED = {"numba_kernels": 1, "simulate_settled": 2, "unperturbed_orbits": 1,
             "unperturbed_potential": 1, "basin_sweep": 1, "basin_sweep_sf": 2,
             "response_figure": 1, "basin_figure": 2, "basin_thresholds": 1, "html_table": 1,
             "all": 1}

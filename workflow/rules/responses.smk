@@ -6,9 +6,12 @@ config `figures` (kinds time_history, fft, phase, poincare, combined, overlay) -
 roll.pipeline.responses -> results/search/*.nc, results/sims/*.nc -> figures and
 results/tables/panel_search.csv.
 
-* simulate             integrate one case (see roll.pipeline.responses.case_name)
+* simulate             integrate one overlay case from its initial condition
+                       (see roll.pipeline.responses.case_name)
+* simulate_settled     classify one case's initial condition and record the settled
+                       window the classifier classified (roll.mapping.records)
 * panel_search         find the initial condition of a panel with a target regime
-* simulate_searched    integrate a searched panel from its chosen initial condition
+* simulate_searched    the settled record of a searched panel's chosen initial condition
 * panel_search_table   the outcome of every regime search
 * response_figure      any response figure of the config
 """
@@ -20,7 +23,8 @@ RESPONSE_TARGETS = R.targets(config)
 
 
 rule simulate:
-    """Integrate one case of the config (see roll.pipeline.responses.case_name for the name)."""
+    """Integrate one overlay case of the config from its initial condition (see
+    roll.pipeline.responses.case_name for the name)."""
     input:
         lib=lib_deps("workflow/scripts/simulate.py"),
     output:
@@ -38,6 +42,28 @@ rule simulate:
         case=one_of(RESPONSES.cases),
     script:
         "../scripts/simulate.py"
+
+
+rule simulate_settled:
+    """Classify one case's initial condition and record periods forcing periods from
+    the classifier's settling time on (the window the row's regime names)."""
+    input:
+        lib=lib_deps("workflow/scripts/simulate_settled.py"),
+    output:
+        "results/sims/{case}.nc",
+    params:
+        case=lambda w: RESPONSES.case(w.case),
+    log:
+        "results/logs/simulate/{case}.log",
+    benchmark:
+        "results/benchmarks/simulate/{case}.tsv"
+    threads: 1
+    conda:
+        "../envs/roll.yaml"
+    wildcard_constraints:
+        case=one_of(RESPONSES.settled_cases),
+    script:
+        "../scripts/simulate_settled.py"
 
 
 rule panel_search:
@@ -64,7 +90,9 @@ rule panel_search:
 
 
 rule simulate_searched:
-    """Integrate a searched panel: its chosen initial condition, settled, then the record."""
+    """The settled record of a searched panel: its chosen initial condition classified
+    again (the search's settings; checked against the search) and recorded from the
+    classifier's settling time on."""
     input:
         search=lambda w: "results/search/{}.nc".format(
             R.search_name(RESPONSES.search_cases[w.case])),

@@ -231,6 +231,7 @@ class Classification:
     capsize_time: np.ndarray  # tau of capsize (NaN if safe)
     samples: np.ndarray  # (n, n_samples, 2) last stroboscopic (q, q') samples
     periods_total: np.ndarray  # every period integrated, settle + final runs
+    start_state: np.ndarray  # (n, 2) physical (q, q') where the last final run began (NaN: none)
 
     def __len__(self) -> int:
         return int(self.regime.shape[0])
@@ -353,9 +354,10 @@ def classify_batch(params: RollParams, q0, dq0, numerics: Numerics = Numerics(),
     capsize_time = np.full(n, np.nan)
     samples = np.full((n, n_samples, 2), np.nan)
     periods_total = np.zeros(n, np.int64)
+    start_state = np.full((n, 2), np.nan)
     out = (regime, period, ipc, ipp, lyap, spread, k01, residual, contraction,
            settle_periods, converged, transient, transient_lyap, status, capsize_time,
-           samples, periods_total)
+           samples, periods_total, start_state)
     if n == 0:
         return Classification(*out)
 
@@ -401,6 +403,7 @@ def classify_batch(params: RollParams, q0, dq0, numerics: Numerics = Numerics(),
         if idx.size == 0:
             continue
         settle_periods[idx] = periods_done[idx]
+        start_state[idx] = state[idx]
         # 3. final run with the Benettin companion
         strobe, imp_count, rr = final_run(params, state[idx, 0], state[idx, 1], L, numerics,
                                            s.lyap_renorm, s.lyap_d0, threads)

@@ -19,10 +19,9 @@ documented rule that anyone can rerun:
 
 The dataset keeps every candidate's classification, so the choice can be checked
 and the regimes that do occur at that (model, nu, a, e) are on record.
-:func:`panel_dataset` then integrates the chosen initial condition: first the
-``settle_periods`` the classifier needed to reach the regime (no dense output),
-then the record drawn, continued exactly from the settled native state (the
-forcing is T-periodic, so the record's tau = 0 is tau = settle T of the run).
+:func:`panel_dataset` then records the chosen initial condition's settled window
+(:func:`roll.mapping.records.settled_record`: the record starts at the classifier's
+settling time, from the state its final run began at, on the absolute time axis).
 """
 from __future__ import annotations
 
@@ -34,8 +33,8 @@ import xarray as xr
 
 from roll.analysis.classify import ClassifySettings, classify_batch
 from roll.analysis.regimes import REGIMES, check_target, describe_regime, regime_matches, target_text
-from roll.integrate.trajectory import simulate, trajectory_dataset
 from roll.io import flag_attrs, var_attrs, write_csv
+from roll.mapping.records import settled_record
 from roll.mapping.sampling import grazing_sample
 from roll.params import Numerics, ParameterError, RollParams, check_periods
 
@@ -130,32 +129,28 @@ def search_initial_condition(params: RollParams, target: Mapping, n_ic: int = 48
 
 def panel_dataset(params: RollParams, search: xr.Dataset, periods: int,
                   numerics: Numerics = Numerics()) -> xr.Dataset:
-    """The record drawn for a searched panel: the chosen initial condition is
-    integrated for its ``settle_periods`` (no dense output), then for ``periods``
-    more, continued exactly from the settled native state; returns the
-    :func:`roll.integrate.trajectory.trajectory_dataset` of that record (its tau = 0 is
-    tau = settle T of the run) with the search outcome in its attributes."""
+    """The record drawn for a searched panel: :func:`roll.mapping.records.settled_record`
+    of the chosen initial condition with the search's classifier settings (the
+    classification of one trajectory does not depend on the batch it ran in, so it
+    is the search's own: checked), with the search outcome in its attributes.
+    Raises ``ValueError`` if the regime or settling time differs from the search's."""
     periods = check_periods("periods", periods, 1)
     z0, dz0 = float(search.attrs["z0"]), float(search.attrs["dz0"])
-    settle = int(search.attrs["settle_periods"])
-    q0 = params.qi + z0
-    native0 = None
-    if settle > 0:
-        pre = simulate(params, q0, dz0, settle, numerics, dense=False)
-        if not pre.capsized:
-            native0 = pre.final_native
-        else:  # capsized while settling: show the run from the initial condition
-            settle = 0
-    traj = simulate(params, q0, dz0, periods, numerics, native0=native0)
-    ds = trajectory_dataset(traj)
+    settings = ClassifySettings.from_mapping(json.loads(search.attrs["classifier"]))
+    ds = settled_record(params, params.qi + z0, dz0, periods, numerics, settings)
+    i = int(search.attrs["chosen"])
+    seen = (int(search["regime"].values[i]), int(search["settle_periods"].values[i]))
+    if (int(ds.attrs["regime_code"]), int(ds.attrs["settle_periods"])) != seen:
+        raise ValueError(f"the record's classification {ds.attrs['regime']!r} after "
+                         f"{ds.attrs['settle_periods']} periods is not the search's "
+                         f"(regime {seen[0]} after {seen[1]} periods)")
     ds.attrs.update(
-        z0=z0, dz0=dz0, q0=q0, record_start_period=settle,
-        search_found=int(search.attrs["found"]), search_chosen=int(search.attrs["chosen"]),
+        search_found=int(search.attrs["found"]), search_chosen=i,
         search_n_ic=int(search.attrs["n_ic"]), search_seed=int(search.attrs["seed"]),
         search_target=str(search.attrs["target_text"]),
         search_regime=str(search.attrs["chosen_regime"]),
         search_rule=str(search.attrs["selection_rule"]),
-        title=f"roll trajectory, model {params.model}, initial condition from a regime search",
+        title=f"settled roll record, model {params.model}, initial condition from a regime search",
     )
     return ds
 

@@ -23,18 +23,39 @@ Vocabulary
     ``q0' = dz0``), ``periods`` and the :class:`~roll.params.Numerics` fields.
     :func:`case_name` names it; several figures that need the same case (thesis
     Figs. 3.5-3.8 show the same runs) share one simulation.
+*settled record*
+    What a response row of every kind but ``overlay`` draws: the initial condition
+    is classified (:mod:`roll.analysis.classify`, settings of the config's
+    ``responses.classifier``, or ``panel_search.classifier`` for a searched panel)
+    and ``periods`` forcing periods are recorded from the classifier's settling
+    time on (:func:`roll.mapping.records.settled_record`); the row title names the
+    regime classified and the periods discarded (:func:`regime_note`).  A settled
+    case carries ``classifier``; an overlay case (Figs. 4.32-4.34 compare models from
+    the same initial condition) is recorded from the initial condition and drops
+    the figure's ``transient``.
 """
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from roll.analysis.regimes import check_target
 from roll.params import PHYSICS_KEYS, Numerics, ParameterError, RollParams, check_periods
-from roll.pipeline.common import NUMERICS_KEYS, coefficients_text, format_number
+from roll.pipeline.common import NUMERICS_KEYS, format_number
+from roll.pipeline.response_drawing import (
+    data_note,
+    max_deviation,
+    panel_titles,
+    plot_arguments,
+    plot_window,
+    plot_windows,
+    regime_note,
+    run_note,
+    search_note,
+)
 
 __all__ = [
     "KINDS",
@@ -57,7 +78,11 @@ __all__ = [
     "search_name",
     "search_params",
     "is_search_case",
+    "is_settled_case",
     "run_note",
+    "regime_note",
+    "drawn_record",
+    "plot_windows",
 ]
 
 #: Figure kinds drawn from simulations (each drawn by ``roll.plots.response.FIGURES[kind]``).
@@ -78,11 +103,19 @@ def is_search_case(case: Mapping) -> bool:
     return case.get("search") is not None
 
 
+def is_settled_case(case: Mapping) -> bool:
+    """Is ``case`` a settled record of a given initial condition (not searched, not
+    an overlay series recorded from the initial condition)?"""
+    return not is_search_case(case) and case.get("classifier") is not None
+
+
 def case_name(case: Mapping) -> str:
     """Readable, deterministic file stem of a simulation case.
 
     ``{model}_nu{nu}_a{a}_e{e}_z{z0}_dz{dz0}_P{periods}_N{steps}_M{events}``, e.g.
-    ``elastic_nu0.88_a0.094_e1_z0.2_dz0_P400_N128_M256``; a searched panel has
+    ``elastic_nu0.88_a0.094_e1_z0.2_dz0_P400_N128_M256`` for a record from the
+    initial condition; a settled record has ``R{periods}`` (periods recorded after
+    settling) in place of ``P{periods}``; a searched panel (always settled) has
     ``S{regime}-k{period}-i{impacts}-n{n_ic}-s{seed}`` in place of the initial
     condition.  The physics block (damping, stiffness, barrier, ...) and the
     classifier settings are global to a workflow config and are not part of the
@@ -91,8 +124,9 @@ def case_name(case: Mapping) -> str:
     """
     f = format_number
     ic = _search_tag(case) if is_search_case(case) else f"z{f(case['z0'])}_dz{f(case['dz0'])}"
+    record = "P" if case.get("classifier") is None else "R"
     return (f"{case['model']}_nu{f(case['nu'])}_a{f(case['a'])}_e{f(case['e'])}"
-            f"_{ic}_P{int(case['periods'])}"
+            f"_{ic}_{record}{int(case['periods'])}"
             f"_N{int(case['steps_per_period'])}_M{int(case['max_events_per_step'])}")
 
 
@@ -116,14 +150,18 @@ def _override(panel: Mapping, key: str, entry: Mapping):
 
 
 def figure_cases(entry: Mapping, physics: Mapping, numerics: Mapping,
-                 search: Mapping | None = None) -> list[dict]:
+                 search: Mapping | None = None, responses: Mapping | None = None) -> list[dict]:
     """The simulation cases of a response figure entry, in panel order.
 
     One case per panel; for ``overlay`` figures one per (panel, series), series
     innermost.  A panel with ``search`` (a target regime) gets its initial
     condition from the regime search configured by ``search`` (the config's
-    ``panel_search`` block: ``n_ic``, ``seed``, ``classifier``)."""
+    ``panel_search`` block: ``n_ic``, ``seed``, ``classifier``).  Every other panel
+    of a figure that is not an overlay is a settled record classified with
+    ``responses["classifier"]`` (the config's ``responses`` block; None: the
+    library's default settings)."""
     series = entry.get("series") if entry["kind"] == "overlay" else None
+    settle = dict((responses or {}).get("classifier") or {})
     cases = []
     for panel in entry["panels"]:
         for s in (series or [{}]):
@@ -142,6 +180,8 @@ def figure_cases(entry: Mapping, physics: Mapping, numerics: Mapping,
                             classifier=dict(search.get("classifier") or {}))
             else:
                 case.update(z0=panel["z0"], dz0=panel["dz0"])
+                if series is None:
+                    case.update(classifier=settle)
             case.update(periods=entry["periods"])
             case.update({k: numerics[k] for k in NUMERICS_KEYS})
             cases.append(case)
@@ -149,17 +189,23 @@ def figure_cases(entry: Mapping, physics: Mapping, numerics: Mapping,
 
 
 def check(config: Mapping) -> None:
-    """:func:`check_figure` for every response figure of a (schema-validated) config."""
+    """:func:`check_figure` for every response figure of a (schema-validated) config.
+    (The cross-field rules of ``responses.classifier``, like those of
+    ``panel_search.classifier``, are checked by the job that classifies, so that this
+    module, imported by every response rule, pulls in no integrator.)"""
     for fig, entry in config["figures"].items():
-        check_figure(fig, entry, config["physics"], config["numerics"], config["panel_search"])
+        check_figure(fig, entry, config["physics"], config["numerics"], config["panel_search"],
+                     config.get("responses"))
 
 
 @dataclass
 class Plan:
     """The jobs the response figures of a config need, by file stem."""
 
-    #: Simulations with a given initial condition: case name -> case.
+    #: Simulations with a given initial condition recorded from it (overlays): name -> case.
     cases: dict = field(default_factory=dict)
+    #: Settled records of a given initial condition: case name -> case.
+    settled_cases: dict = field(default_factory=dict)
     #: Simulations of searched panels: case name -> case.
     search_cases: dict = field(default_factory=dict)
     #: Regime searches: search name -> its parameters (:func:`search_params`).
@@ -168,8 +214,11 @@ class Plan:
     by_figure: dict = field(default_factory=dict)
 
     def case(self, name: str) -> dict:
-        """The case dict of simulation ``name`` (given or searched)."""
-        return self.cases[name] if name in self.cases else self.search_cases[name]
+        """The case dict of simulation ``name`` (given, settled or searched)."""
+        for cases in (self.cases, self.settled_cases, self.search_cases):
+            if name in cases:
+                return cases[name]
+        raise KeyError(name)
 
 
 def plan(config: Mapping) -> Plan:
@@ -181,11 +230,13 @@ def plan(config: Mapping) -> Plan:
             continue
         out.by_figure[fig] = []
         for case in figure_cases(entry, config["physics"], config["numerics"],
-                                 config["panel_search"]):
+                                 config["panel_search"], config.get("responses")):
             name = case_name(case)
             if is_search_case(case):
                 out.search_cases[name] = case
                 out.searches[search_name(case)] = search_params(case)
+            elif is_settled_case(case):
+                out.settled_cases[name] = case
             else:
                 out.cases[name] = case
             out.by_figure[fig].append(name)
@@ -233,11 +284,13 @@ def case_arguments(case: Mapping) -> tuple[RollParams, float, float, int, Numeri
 
 
 def check_figure(fig_id: str, entry: Mapping, physics: Mapping, numerics: Mapping,
-                 search: Mapping | None = None) -> None:
+                 search: Mapping | None = None, responses: Mapping | None = None) -> None:
     """Cross-field checks of one figure entry that a JSON schema cannot express.
 
-    For a response figure, checks ``transient < periods`` and
-    ``0 <= window[0] < window[1] <= periods`` and builds every case, so that
+    For a response figure, checks ``transient < periods`` (and ``transient = 0``
+    unless the figure is an overlay: the other kinds start after the classifier's
+    settling time), ``0 <= window[0] < window[1] <= periods`` and builds every case,
+    so that
     :class:`~roll.params.RollParams`, the initial condition and
     :class:`~roll.params.Numerics` validate their ranges.  Raises
     :class:`~roll.params.ParameterError` whose message starts with the config path
@@ -250,6 +303,11 @@ def check_figure(fig_id: str, entry: Mapping, physics: Mapping, numerics: Mappin
     if not 0 <= transient < periods:
         raise ParameterError(
             f"{where}.transient = {transient!r} is out of range: allowed [0, periods = {periods})")
+    if transient and entry["kind"] != "overlay":
+        raise ParameterError(
+            f"{where}.transient = {transient!r}: only overlay figures drop a fixed transient; "
+            f"the other kinds record periods = {periods} forcing periods after the regime "
+            "classifier's settling time (responses.classifier), drop transient")
     if window is not None and not (0 <= window[0] < window[1] <= periods):
         raise ParameterError(
             f"{where}.window = {list(window)!r} must satisfy 0 <= start < end <= periods = {periods}")
@@ -272,7 +330,7 @@ def check_figure(fig_id: str, entry: Mapping, physics: Mapping, numerics: Mappin
         elif not has_ic:
             raise ParameterError(f"{where}.panels[{i}]: needs z0 and dz0 (the initial "
                                  "condition) or search (a target regime)")
-    for j, case in enumerate(figure_cases(entry, physics, numerics, search)):
+    for j, case in enumerate(figure_cases(entry, physics, numerics, search, responses)):
         i = j // per_panel
         try:
             if is_search_case(case):
@@ -315,175 +373,12 @@ def steady_state(ds, transient: int):
     return out
 
 
-_WINDOWED_KINDS = ("time_history", "combined", "overlay")
-
-
-def plot_window(entry: Mapping) -> tuple[float, float] | None:
-    """``t_window`` (in ``tau``) of the plotting call: the entry's ``window``
-    (given in forcing periods) for time histories (also the time-history column
-    of combined figures and overlays), else None (whole record)."""
-    window = entry.get("window")
-    if entry["kind"] not in _WINDOWED_KINDS or window is None:
-        return None
-    period = 2.0 * math.pi / float(entry["nu"])
-    return (float(window[0]) * period, float(window[1]) * period)
-
-
-def _ic_text(z0, dz0) -> str:
-    f = format_number
-    return rf"$(z_0, z_0') = ({f(z0)}, {f(dz0)})$"
-
-
-def _short(x: float) -> str:
-    return f"{float(x):.3g}"
-
-
-def panel_titles(entry: Mapping, datasets: Sequence | None = None) -> list[str]:
-    """Panel titles ``a = ..., (z0, z0') = (..)`` (plus model / e when a panel
-    overrides them), in mathtext; a panel's ``label`` replaces the model / e part.
-
-    A searched panel's initial condition is read from its dataset (``datasets``,
-    one per case of :func:`figure_cases`, in order) and its title ends with the
-    regime found - or says the thesis's regime was not found.
-    """
-    titles = []
-    per_panel = len(entry.get("series") or []) if entry["kind"] == "overlay" else 1
-    for i, panel in enumerate(entry["panels"]):
-        f = format_number
-        ds = datasets[i * per_panel] if datasets is not None else None
-        if panel.get("search") is not None:
-            if ds is None:
-                ic = r"$(z_0, z_0')$ from the regime search"
-            else:
-                ic = _ic_text(_short(ds.attrs["z0"]), _short(ds.attrs["dz0"]))
-        else:
-            ic = _ic_text(panel["z0"], panel["dz0"])
-        title = rf"$a = {f(panel['a'])}$,  {ic}"
-        extra = []
-        if panel.get("label"):
-            extra.append(str(panel["label"]))
-        else:
-            if panel.get("model") is not None:
-                extra.append(str(panel["model"]))
-            if panel.get("e") is not None:
-                extra.append(rf"$e = {f(panel['e'])}$")
-        if panel.get("label"):
-            title = f"{panel['label']}\n{title}"
-        elif extra:
-            title = title + ", " + ", ".join(extra)
-        if panel.get("search") is not None and ds is not None:
-            title += "\n" + search_note(ds.attrs)
-        titles.append(title)
-    return titles
-
-
-def search_note(attrs: Mapping) -> str:
-    """One line on a searched panel: the regime found, or that the thesis's
-    regime was not found and what is shown instead."""
-    if int(attrs["search_found"]):
-        return f"{attrs['search_regime']}"
-    target = str(attrs["search_target"]).split(",")[0]
-    return (f"{target} not found ({int(attrs['search_n_ic'])} ICs); "
-            f"shown: {attrs['search_regime']}")
-
-
-def data_note(entry: Mapping, datasets: Sequence) -> str:
-    """Plain-text sentences on what the data say about searched panels (appended
-    to the figure's caption): which panels show the thesis's regime and which
-    do not."""
-    notes = []
-    for i, panel in enumerate(entry["panels"]):
-        if panel.get("search") is None:
-            continue
-        a = datasets[i].attrs
-        tag = f"({chr(ord('a') + i)})"
-        ic = f"(z0, z0') = ({_short(a['z0'])}, {_short(a['dz0'])})"
-        start = f"record from {int(a['record_start_period'])} T"
-        if int(a["search_found"]):
-            notes.append(f"{tag} {a['search_regime']} at {ic}, candidate "
-                         f"{int(a['search_chosen']) + 1} of {int(a['search_n_ic'])}, {start}")
-        else:
-            notes.append(f"{tag} the thesis's regime ({a['search_target']}) was NOT found among "
-                         f"{int(a['search_n_ic'])} initial conditions; shown: "
-                         f"{a['search_regime']} at {ic}, {start}")
-    if not notes:
-        return ""
-    return "Initial-condition search (seeded grazing-orbit sample, first match): " + \
-        "; ".join(notes) + "."
-
-
-def max_deviation(ref, ds, var: str, t_window=None) -> float:
-    """Largest ``|ds[var] - ref[var]|`` over the common finite samples of two runs
-    on the same time grid (within ``t_window``, in tau); NaN if none."""
-    t0, t1 = t_window if t_window is not None else (-np.inf, np.inf)
-    tau_r = np.asarray(ref["tau"].values, dtype=float)
-    tau_d = np.asarray(ds["tau"].values, dtype=float)
-    n = min(tau_r.size, tau_d.size)
-    if n == 0 or not np.allclose(tau_r[:n], tau_d[:n], rtol=0, atol=1e-9 * max(1.0, tau_r[n - 1])):
-        raise ValueError("max_deviation needs runs on the same time grid")
-    y_r = np.asarray(ref[var].values, dtype=float)[:n]
-    y_d = np.asarray(ds[var].values, dtype=float)[:n]
-    keep = (tau_r[:n] >= t0) & (tau_r[:n] <= t1) & np.isfinite(y_r) & np.isfinite(y_d)
-    return float(np.max(np.abs(y_d[keep] - y_r[keep]))) if keep.any() else float("nan")
-
-
-_VAR_SYMBOL = {"q": "q", "dq": "q'"}
-
-
-def plot_arguments(entry: Mapping, datasets: Sequence, caption: str) -> dict:
-    """Keyword arguments (all but ``out``) of ``roll.plots.response.FIGURES[kind]`` for
-    a response figure, from the entry and its datasets (one per case of
-    :func:`figure_cases`, transient dropped).  The caption gets :func:`data_note`."""
-    kind = entry["kind"]
-    datasets = list(datasets)
-    titles = panel_titles(entry, datasets)
-    note = data_note(entry, datasets)
-    caption = f"{caption} {note}".strip()
-    common = {"thesis_figure": entry["thesis"], "caption": caption,
-              "t_window": plot_window(entry)}
-    if kind == "combined":
-        return {"datasets": datasets, "labels": titles, **common}
-    if kind == "overlay":
-        series = entry["series"]
-        k = len(series)
-        groups = [datasets[i * k:(i + 1) * k] for i in range(len(entry["panels"]))]
-        variables = ("q", "dq")
-        texts = []
-        for g in groups:
-            row = []
-            for var in variables:
-                parts = []
-                for j in range(1, k):
-                    dev = max_deviation(g[0], g[j], var, common["t_window"])
-                    parts.append(f"{series[j].get('label') or series[j]['model']} {dev:.1e}")
-                row.append(f"max |Δ{_VAR_SYMBOL[var]}|: " + ", ".join(parts) if k > 1 else None)
-            texts.append(row)
-        labels = [s.get("label") or s["model"] for s in series]
-        return {"groups": groups, "group_labels": titles, "series_labels": labels,
-                "variables": variables, "texts": texts, "texts_in_title": True, **common}
-    return {"datasets": datasets, "labels": titles, "ncols": entry["ncols"], **common}
-
-
-def run_note(entry: Mapping, physics: Mapping, numerics: Mapping) -> str:
-    """One RST sentence stating the parameters a response figure was made with, taken
-    from the config so that the caption cannot drift from the run."""
-    f = format_number
-    coeffs = coefficients_text(physics)
-    mixed = entry["kind"] == "overlay" or any(
-        panel.get("model") is not None or panel.get("e") is not None for panel in entry["panels"])
-    models = ("model and e as in the panel titles, " if mixed
-              else f"model {entry['model']}, e = {f(entry['e'])}, ")
-    text = (f"*Parameters:* {models}ν = {f(entry['nu'])}, "
-            f"ζ̄ = {f(physics['zeta'])}, γ = {f(physics['gamma'])}, {coeffs}; "
-            f"{int(entry['periods'])} forcing periods T = 2π/ν of "
-            f"{int(numerics['steps_per_period'])} RK4 steps, the first "
-            f"{int(entry['transient'])} discarded as transient")
-    if entry["kind"] in _WINDOWED_KINDS and entry.get("window") is not None:
-        w0, w1 = entry["window"]
-        text += f"; the time-history section shown is τ/T = {f(w0)} to {f(w1)}"
-    if entry["kind"] == "overlay":
-        text += "; series: " + ", ".join(s.get("label") or s["model"] for s in entry["series"])
-    return text + "."
+def drawn_record(ds, entry: Mapping):
+    """The part of a simulation dataset that a response figure draws: a settled
+    record whole (it starts at the classifier's settling time, its ``transient``
+    attribute), a record from the initial condition after the figure's ``transient``
+    (:func:`steady_state`)."""
+    return steady_state(ds, max(int(entry["transient"]), int(ds.attrs.get("transient", 0))))
 
 
 #: Variables a response figure needs of a simulation, and a table of a search.
@@ -495,7 +390,7 @@ def expectations(p: Plan, paths) -> dict:
     """``{path: expectation}`` (:func:`roll.checks.expectation`) of the response-stage
     datasets ``paths`` (``results/sims/<case>.nc``, ``results/search/<name>.nc``) from
     the arguments their producing rules get: the ``expect`` param of their readers."""
-    from roll.checks import expectation, expected_attrs  # noqa: PLC0415 - xarray only here
+    from roll.checks import expectation  # noqa: PLC0415 - xarray only here
 
     out = {}
     for path in map(str, paths):
@@ -503,11 +398,12 @@ def expectations(p: Plan, paths) -> dict:
         if "/search/" in path:
             case = p.searches[name]
             out[path] = expectation("panel_search", case, variables=SEARCH_NEEDED)
-        elif name in p.search_cases:  # its record starts after settling: no periods attr check
-            case = p.search_cases[name]
-            attrs = {k: v for k, v in expected_attrs(case).items()
-                     if k in ("model", "nu", "e", "qi", "a")}
-            out[path] = expectation("simulate_searched", case, variables=SIM_NEEDED, attrs=attrs)
+        elif name in p.search_cases:
+            out[path] = expectation("simulate_searched", p.search_cases[name],
+                                    variables=SIM_NEEDED)
+        elif name in p.settled_cases:
+            out[path] = expectation("simulate_settled", p.settled_cases[name],
+                                    variables=SIM_NEEDED)
         else:
             out[path] = expectation("simulate", p.cases[name], variables=SIM_NEEDED)
     return out

@@ -141,14 +141,25 @@ def _flat_texts(texts: _TextSpec, n_rows: int, n_cols: int) -> list[str | None]:
     return texts
 
 
+def _windows(t_window, n: int) -> list:
+    """``t_window`` per dataset: a tuple ``(tau0, tau1)`` (or None) for all, or a
+    list of them, one per dataset (settled records start at their own settling
+    times, so each row has its own section)."""
+    if not isinstance(t_window, list):
+        return [t_window] * n
+    if len(t_window) != n:
+        raise ValueError(f"{n} datasets but {len(t_window)} time windows")
+    return t_window
+
+
 def _dataset_figure(datasets, labels, draw_one, *, xlabel, ylabel, out, thesis_figure,
                     caption, ncols):
-    """One panel per dataset via ``draw_one(ax, ds)``; capsized runs are flagged."""
+    """One panel per dataset via ``draw_one(ax, i)``; capsized runs are flagged."""
     datasets = list(datasets)
     if not datasets:
         raise ValueError("need at least one dataset")
     return style.panel_figure(
-        len(datasets), lambda ax, i: draw_one(ax, datasets[i]),
+        len(datasets), draw_one,
         titles=_labels(datasets, labels), xlabel=xlabel, ylabel=ylabel, out=out,
         thesis_figure=thesis_figure, caption=caption, ncols=ncols,
         flags=["capsized" if _capsized(ds) else None for ds in datasets])
@@ -174,6 +185,8 @@ def draw_time_history(ax, ds: xr.Dataset, t_window=None) -> None:
                 linestyle="none")
     if tau.size:
         ax.set_xlim(tau[0], tau[-1])
+    # a settled record sits at tau of 10^4 and more: plain numbers, no offset or multiplier
+    ax.ticklabel_format(axis="x", style="plain", useOffset=False)
 
 
 def draw_fft(ax, ds: xr.Dataset, t_window=None) -> None:
@@ -198,7 +211,8 @@ def draw_fft(ax, ds: xr.Dataset, t_window=None) -> None:
 def draw_phase(ax, ds: xr.Dataset, t_window=None) -> None:
     """``q'`` against ``q`` over ``t_window`` with the barrier line."""
     _, q, dq = _series(ds, ["q", "dq"], t_window)
-    ax.plot(q, dq, color=style.CYCLE[0], linewidth=0.5)
+    # hundreds of settled periods: a thin line, so a chaotic set shows its folds
+    ax.plot(q, dq, color=style.CYCLE[0], linewidth=0.5 if q.size < 20000 else 0.2)
     _barrier_line(ax, ds, "v")
 
 
@@ -232,7 +246,9 @@ _DRAWERS = {
 # --------------------------------------------------------------------------- #
 def _kind_figure(kind, datasets, labels, out, thesis_figure, caption, t_window, ncols):
     draw, xl, yl, _ = _DRAWERS[kind]
-    return _dataset_figure(datasets, labels, lambda ax, ds: draw(ax, ds, t_window),
+    datasets = list(datasets)
+    windows = _windows(t_window, len(datasets))
+    return _dataset_figure(datasets, labels, lambda ax, i: draw(ax, datasets[i], windows[i]),
                            xlabel=LABELS[xl], ylabel=LABELS[yl], out=out,
                            thesis_figure=thesis_figure, caption=caption, ncols=ncols)
 
@@ -242,7 +258,7 @@ def time_history_panels(datasets, labels, out, thesis_figure: str, caption: str,
     """Roll angle ``q`` against ``tau``, one panel per dataset (e.g. Fig. 3.5).
 
     ``t_window=(tau0, tau1)`` selects the section shown (either end may be
-    None).  The barrier is a dashed line; a capsized run is flagged and its last
+    None); a list of them gives each dataset its own.  The barrier is a dashed line; a capsized run is flagged and its last
     finite sample marked with a cross.  ``labels=None`` titles panels
     "a = <amplitude>".  Returns the written path.
     """
@@ -280,14 +296,16 @@ def combined_panels(datasets, labels, out, thesis_figure: str, caption: str,
     """One row per dataset - time history, FFT, phase portrait, Poincare map
     (thesis Figs. 4.2-4.8, 4.17-4.20) - each row headed "(a) <label>".
 
-    ``t_window`` is the section of the time history; the spectrum and the phase
-    portrait use ``spectrum_window`` (default: the whole post-transient record).
+    ``t_window`` is the section of the time history (a list: one per row); the
+    spectrum, the phase portrait and the Poincare map use ``spectrum_window``
+    (default: the whole record, i.e. the settled window of a settled record).
     A capsized run is flagged in its row header.  Returns the written path.
     """
     datasets = list(datasets)
     if not datasets:
         raise ValueError("need at least one dataset")
     labels = _labels(datasets, labels)
+    windows = _windows(t_window, len(datasets))
     kinds = list(kinds)
     style.apply()
     width = style.FIG_WIDTH_IN + 1.0
@@ -301,7 +319,7 @@ def combined_panels(datasets, labels, out, thesis_figure: str, caption: str,
         axes = sub.subplots(1, len(kinds), squeeze=False)[0]
         for c, (ax, kind) in enumerate(zip(axes, kinds)):
             draw, xl, yl, title = _DRAWERS[kind]
-            draw(ax, ds, t_window if kind == "time_history" else spectrum_window)
+            draw(ax, ds, windows[r] if kind == "time_history" else spectrum_window)
             ax.set_xlabel(LABELS[xl])
             ax.set_ylabel(LABELS[yl])
             ax.set_title(title)
