@@ -8,7 +8,7 @@ import pytest
 import yaml
 
 from roll.experiment.study import excitation_sensitivity, free_decay_records, predict_responses
-from roll.pipeline.experiment import figure_responses
+from roll.pipeline.experiment import figure_responses, reading_labels, reading_model, reading_names
 from roll.plots.experiment import draw_figure
 
 CFG = yaml.safe_load((Path(__file__).parents[2] / "config" / "config.yaml").read_text())["experiment"]
@@ -17,8 +17,9 @@ SHORT = dict(periods=24, transient=12, steps_per_period=64)
 
 @pytest.fixture(scope="module")
 def data():
-    runs = {(m, law): predict_responses(CFG["model"], CFG["excitation"], m, 0.3,
-                                        CFG["barriers_deg"], law, **SHORT)
+    runs = {(m, law, r): predict_responses(reading_model(CFG, r), CFG["excitation"], m, 0.3,
+                                           CFG["barriers_deg"], law, **SHORT, reading=r)
+            for r in reading_names(CFG)
             for m in sorted({float(x) for x in CFG["motor_speeds"]}) for law in ("constant", "velocity")}
     sens = excitation_sensitivity(CFG["model"], CFG["excitation"], 2.4, 0.3, CFG["barriers_deg"],
                                   [0.5, 1.0], **SHORT)
@@ -35,7 +36,7 @@ def test_every_figure_kind_draws(fig, data, tmp_path):
     inputs = {"responses": [runs[key] for key in figure_responses(entry)],
               "sensitivity": [sens] if entry["kind"] == "reduction" else [],
               "free_decay": [decay] if entry["kind"] == "free_decay" else []}
-    settings = {k: CFG[k] for k in ("model", "morlet")}
+    settings = {**{k: CFG[k] for k in ("model", "morlet")}, "reading_labels": reading_labels(CFG)}
     out = draw_figure(entry, inputs, settings, tmp_path / f"{fig}.png", "caption")
     with Image.open(out) as img:
         assert img.info["Title"] == f"Fig. {entry['thesis']}"

@@ -7,6 +7,9 @@ results/experiment/*.nc and results/tables/experiment_*.csv -> Figs. 5.13-5.29.
 * experiment_calibration      wave amplitude for the reported free span at N_m = 2.4 rad/s
 * experiment_response         free response and every barrier angle, one motor speed
                               and one restitution law (constant e or eq. 5.23)
+* experiment_calibration_reading, experiment_response_reading
+                              the same for a reading of experiment.readings (e.g.
+                              omega_n = 4.83 rad/s, errata 24/32), results/experiment/readings/<name>/
 * experiment_predictions      maximum positive roll and % reduction beside the thesis (CSV)
 * experiment_sensitivity      the same at reduced wave amplitudes (NetCDF, then CSV)
 * experiment_free_decay       Fig. 5.28's free vibration from 10 deg
@@ -20,7 +23,6 @@ from roll.pipeline import experiment as EXP  # noqa: E402
 EXPERIMENT = config.get("experiment")
 if EXPERIMENT:
     check_config(EXP.check_block, EXPERIMENT)
-    check_captions("experiment.figures", EXPERIMENT["figures"])
 
 
 EXPERIMENT_TARGETS = EXP.targets(config)
@@ -86,6 +88,58 @@ rule experiment_response:
     conda:
         "../envs/roll.yaml"
     wildcard_constraints:
+        motor=one_of(f"{float(m):g}" for m in config_part("experiment", "motor_speeds", [])),
+        law=one_of(EXP.LAW_NAMES),
+    script:
+        "../scripts/experiment_response.py"
+
+
+rule experiment_calibration_reading:
+    """The calibration of a reading of the model (experiment.readings)."""
+    input:
+        lib=lib_deps("workflow/scripts/experiment_calibration.py"),
+    output:
+        "results/experiment/readings/{reading}/calibration.nc",
+    params:
+        model=lambda wildcards: EXP.reading_model(EXPERIMENT, wildcards.reading),
+        excitation=config_part("experiment", "excitation"),
+        calibration=config_part("experiment", "calibration"),
+        simulation=config_part("experiment", "simulation"),
+    log:
+        "results/logs/experiment/readings/{reading}/calibration.log",
+    benchmark:
+        "results/benchmarks/experiment/readings/{reading}/calibration.tsv"
+    threads: 1
+    conda:
+        "../envs/roll.yaml"
+    wildcard_constraints:
+        reading=one_of(EXP.reading_names(EXPERIMENT)[1:]),
+    script:
+        "../scripts/experiment_calibration.py"
+
+
+rule experiment_response_reading:
+    """A reading's free response and every barrier angle at one motor speed and law."""
+    input:
+        calibration="results/experiment/readings/{reading}/calibration.nc",
+        lib=lib_deps("workflow/scripts/experiment_response.py"),
+    output:
+        "results/experiment/readings/{reading}/response_N{motor}_{law}.nc",
+    params:
+        model=lambda wildcards: EXP.reading_model(EXPERIMENT, wildcards.reading),
+        excitation=config_part("experiment", "excitation"),
+        simulation=config_part("experiment", "simulation"),
+        barriers=config_part("experiment", "barriers_deg", []),
+        expect=lambda w, input: EXP.expectations(config, [input.calibration]),
+    log:
+        "results/logs/experiment/readings/{reading}/response_N{motor}_{law}.log",
+    benchmark:
+        "results/benchmarks/experiment/readings/{reading}/response_N{motor}_{law}.tsv"
+    threads: 1
+    conda:
+        "../envs/roll.yaml"
+    wildcard_constraints:
+        reading=one_of(EXP.reading_names(EXPERIMENT)[1:]),
         motor=one_of(f"{float(m):g}" for m in config_part("experiment", "motor_speeds", [])),
         law=one_of(EXP.LAW_NAMES),
     script:
@@ -187,7 +241,8 @@ rule experiment_figure:
                category=figure_category, subcategory=figure_subcategory, labels=figure_labels),
     params:
         figure=lambda wildcards: EXPERIMENT["figures"][wildcards.fig],
-        settings=lambda wildcards: {k: EXPERIMENT[k] for k in ("model", "morlet")},
+        settings=lambda wildcards: {**{k: EXPERIMENT[k] for k in ("model", "morlet")},
+                                    "reading_labels": EXP.reading_labels(EXPERIMENT)},
         caption=lambda wildcards: caption_text(wildcards.fig, EXP.run_note(EXPERIMENT)),
         expect=lambda w, input: EXP.expectations(
             config, [*input.responses, *input.sensitivity, *input.free_decay]),

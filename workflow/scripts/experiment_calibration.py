@@ -1,4 +1,4 @@
-"""Rule experiment_calibration: wave amplitude for the reported free response span."""
+"""Rules experiment_calibration(_reading): wave amplitude for the reported free response span."""
 import sys
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w", buffering=1)  # noqa: F821

@@ -38,6 +38,7 @@ import numpy as np
 from roll.params import ParameterError, check_range
 
 __all__ = [
+    "DEFAULT_READING",
     "FORMULATIONS",
     "LAWS",
     "ExperimentParams",
@@ -48,6 +49,10 @@ __all__ = [
 
 FORMULATIONS = ("model2", "rk")
 LAWS = ("constant", "velocity")
+#: Name of the reading of the model that is the config's ``model`` block as it is
+#: (Sec. 5.5.1's identified coefficients by default); other readings of the thesis's
+#: numbers (e.g. Sec. 5.2.2's omega_n = 4.83 rad/s, errata 24 and 32) are run beside it.
+DEFAULT_READING = "identified"
 
 # float64 parameter vector of the kernel (:mod:`roll.experiment.kernel`); its
 # indices are frozen into the compiled kernel, so :mod:`roll.numba_cache` hashes this file

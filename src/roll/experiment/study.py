@@ -10,6 +10,12 @@ restitution law (constant e or eq. 5.23); :func:`excitation_sensitivity` repeats
 reduced wave amplitudes; :func:`free_decay` is Fig. 5.28's free vibration from 10 deg
 and :func:`free_decay_records` sets the linear eq. 5.18 beside the full eq. 5.12.
 
+A *reading* is one set of model coefficients predicted (the identified model,
+:data:`roll.experiment.model.DEFAULT_READING`, or another reading of the thesis's
+numbers such as Sec. 5.2.2's omega_n = 4.83 rad/s, errata 24 and 32); each has its
+own calibration, and :func:`predict_responses` stores its name in the dataset's
+``reading`` attribute.
+
 Units: SI (m, N, s) and angles in degrees at the interface, radians inside.
 """
 from __future__ import annotations
@@ -20,7 +26,7 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 import xarray as xr
 
-from roll.experiment.model import ExperimentParams, WaveExcitation
+from roll.experiment.model import DEFAULT_READING, ExperimentParams, WaveExcitation
 from roll.experiment.records import free_decay_identification, steady_extremes
 from roll.experiment.simulate import simulate
 from roll.experiment.theory import G
@@ -172,10 +178,12 @@ def calibrate_wave_amplitude(model: Mapping, excitation: Mapping, motor_speed: f
 def predict_responses(model: Mapping, excitation: Mapping, motor_speed: float, eta: float,
                       barriers_deg: Sequence[float], law: str = "constant", periods: int = 120,
                       transient: int = 60, steps_per_period: int = 128, phi0_deg: float = 0.0,
-                      max_events: int = 256) -> xr.Dataset:
+                      max_events: int = 256, reading: str = DEFAULT_READING) -> xr.Dataset:
     """Free response and one run per barrier angle at one motor speed and one
     restitution law (``constant``: e; ``velocity``: eq. 5.23), all from rest at
     ``phi0_deg``.  Dimension ``case`` (0 = no barrier, then ``barriers_deg``).
+    ``reading`` names the model's coefficients (attribute ``reading``, beside
+    ``omega_n``).
 
     Per case: the record phi, phi', stuck (deg, deg/s), the steady maximum and
     minimum (t >= transient periods), the % reduction of the maximum positive roll
@@ -259,7 +267,8 @@ def predict_responses(model: Mapping, excitation: Mapping, motor_speed: float, e
         },
         attrs={"title": f"chapter-5 predicted responses, {law} law, with and without the barrier",
                "motor_speed": motor_speed, "wave_frequency": wave.omega, "eta": eta,
-               "law": law, "periods": periods, "transient": transient,
+               "law": law, "reading": reading, "omega_n": model_params(model).omega_n,
+               "periods": periods, "transient": transient,
                "steps_per_period": steps_per_period, "t_steady": t_min,
                "steps_per_period_effective": max(r.steps_per_period_effective for r in runs),
                "moment_amplitude": float(wave.table(model_params(model).omega_n)[0, 0])},

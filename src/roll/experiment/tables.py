@@ -3,7 +3,8 @@
 :func:`identification_table` sets every identified quantity (eqs. 5.1-5.9, 5.19-5.23,
 :mod:`roll.experiment.theory`) beside the thesis's printed value;
 :func:`predictions_table` lists the maximum positive roll and the % reduction of each
-prediction run beside the thesis's reported values (Sec. 5.4); :func:`sensitivity_table`
+prediction run beside the thesis's reported values (Sec. 5.4), each reading of the
+model in its own columns (errata 24, 32); :func:`sensitivity_table`
 flattens :func:`roll.experiment.study.excitation_sensitivity`.
 """
 from __future__ import annotations
@@ -17,6 +18,7 @@ import xarray as xr
 
 from roll.experiment.model import ExperimentParams
 from roll.experiment.records import free_decay_identification
+from roll.experiment.model import DEFAULT_READING
 from roll.experiment.study import free_decay
 from roll.experiment.theory import (
     THESIS_INPUTS,
@@ -36,7 +38,7 @@ from roll.experiment.theory import (
 )
 from roll.integrate.kernel import STATUS_MEANINGS
 
-__all__ = ["identification_table", "predictions_table", "sensitivity_table"]
+__all__ = ["READING_COLUMNS", "identification_table", "predictions_table", "sensitivity_table"]
 
 
 def identification_table(inputs: Mapping | None = None, thesis: Mapping | None = None,
@@ -154,30 +156,67 @@ def _thesis_row(motor_speed, barrier, thesis):
     return v, 100.0 * (free - v) / free if math.isfinite(v) else math.nan
 
 
+#: Columns of a prediction row that each further reading repeats, suffixed ``_<reading>``.
+READING_COLUMNS = ("max_pos_deg", "min_deg", "reduction_pct", "impacts_per_period", "status")
+
+
 def predictions_table(datasets: Sequence[xr.Dataset],
                       thesis: Mapping | None = THESIS_PREDICTIONS) -> pd.DataFrame:
     """One row per (motor speed, barrier, restitution law) of the prediction
     datasets, with the thesis's reported maximum positive roll and the % reduction
-    it implies (relative to the reported free maximum 58 deg) where it prints one."""
-    rows = []
+    it implies (relative to the reported free maximum 58 deg) where it prints one.
+
+    The rows are those of the first dataset's reading (attribute ``reading``,
+    :data:`roll.experiment.study.DEFAULT_READING` if absent); the datasets of every
+    other reading add the columns :data:`READING_COLUMNS` suffixed ``_<reading>`` on
+    the same rows (empty where that reading has no such run), so that a row sets
+    the readings side by side."""
+    rows = {}
+    base = None
+    extra = []
     for ds in datasets:
+        reading = ds.attrs.get("reading", DEFAULT_READING)
+        base = reading if base is None else base
+        if reading != base and reading not in extra:
+            extra.append(reading)
         for i in range(ds.sizes["case"]):
             b = float(ds["barrier"].values[i])
-            tv, tr = _thesis_row(ds.attrs["motor_speed"], b, thesis)
-            rows.append({
-                "motor_speed_rad_s": ds.attrs["motor_speed"],
-                "wave_frequency_rad_s": ds.attrs["wave_frequency"],
-                "barrier_deg": b,
-                "restitution": ds.attrs["law"],
+            key = (float(ds.attrs["motor_speed"]), "nan" if math.isnan(b) else b,
+                   ds.attrs["law"])
+            values = {
                 "max_pos_deg": float(ds["phi_max"].values[i]),
                 "min_deg": float(ds["phi_min"].values[i]),
                 "reduction_pct": float(ds["reduction"].values[i]),
-                "thesis_max_pos_deg": tv,
-                "thesis_reduction_pct": tr,
                 "impacts_per_period": float(ds["impacts_per_period"].values[i]),
                 "stuck_time_s": float(ds["stuck_time"].values[i]),
                 "status": STATUS_MEANINGS[int(ds["status"].values[i])],
-            })
-    df = pd.DataFrame(rows)
+            }
+            if reading == base:
+                tv, tr = _thesis_row(ds.attrs["motor_speed"], b, thesis)
+                rows.setdefault(key, {}).update({
+                    "motor_speed_rad_s": ds.attrs["motor_speed"],
+                    "wave_frequency_rad_s": ds.attrs["wave_frequency"],
+                    "barrier_deg": b,
+                    "restitution": ds.attrs["law"],
+                    "max_pos_deg": values["max_pos_deg"],
+                    "min_deg": values["min_deg"],
+                    "reduction_pct": values["reduction_pct"],
+                    "thesis_max_pos_deg": tv,
+                    "thesis_reduction_pct": tr,
+                    "impacts_per_period": values["impacts_per_period"],
+                    "stuck_time_s": values["stuck_time_s"],
+                    "status": values["status"],
+                })
+            else:
+                rows.setdefault(key, {}).update(
+                    {f"{c}_{reading}": values[c] for c in READING_COLUMNS})
+    missing = [k for k, r in rows.items() if "motor_speed_rad_s" not in r]
+    if missing:
+        raise ValueError(f"the runs {missing} (motor speed, barrier, law) of the readings "
+                         f"{extra} have no run of the reading {base!r} to stand beside")
+    df = pd.DataFrame(list(rows.values()))
+    order = [c for c in df.columns if not any(c.endswith(f"_{r}") for r in extra)]
+    order += [f"{c}_{r}" for r in extra for c in READING_COLUMNS if f"{c}_{r}" in df.columns]
+    df = df[order]
     return df.sort_values(["motor_speed_rad_s", "restitution", "barrier_deg"],
                           na_position="first", kind="stable").reset_index(drop=True)

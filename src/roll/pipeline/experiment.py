@@ -3,9 +3,15 @@
 From the workflow config's ``experiment`` block (after schema validation) to the
 library: :func:`check` (cross-field checks a schema cannot express, errors naming the
 config key), :func:`targets` (the stage's final files), the prediction runs
-(:func:`response_file`, :func:`all_response_files`), the runs and datasets a figure
-draws (:func:`figure_responses`, :func:`figure_inputs`) and the run note of the
-captions (:func:`run_note`).
+(:func:`response_file`, :func:`all_response_files`), the readings of the model run
+beside the identified one (:func:`reading_names`, :func:`reading_model`,
+:func:`reading_labels`; errata 24 and 32), the runs and datasets a figure draws
+(:func:`figure_responses`, :func:`figure_inputs`) and the run note of the captions
+(:func:`run_note`).
+
+A reading is a named set of ``model`` keys (``experiment.readings``) with its own
+calibration and prediction runs under ``results/experiment/readings/<name>/``; the
+identified model (:data:`DEFAULT_READING`) keeps the paths ``results/experiment/*.nc``.
 
 No plotting imports.  :func:`check_block` builds the model's parameters and waves
 (:mod:`roll.experiment.study`) to validate them, so the kernel module is imported
@@ -15,7 +21,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
-from roll.experiment.model import LAWS
+from roll.experiment.model import DEFAULT_READING, LAWS
 from roll.experiment.study import model_params, wave_excitation
 from roll.params import ParameterError
 
@@ -23,6 +29,11 @@ __all__ = [
     "dataset_expectation",
     "expectations",
     "LAW_NAMES",
+    "DEFAULT_READING",
+    "reading_names",
+    "reading_model",
+    "reading_labels",
+    "calibration_file",
     "figure_responses",
     "check",
     "check_block",
@@ -39,16 +50,57 @@ LAW_NAMES = LAWS
 _SINGLE_RUN_KINDS = ("time_history", "fft", "phase", "morlet", "sticking")
 
 
-def figure_responses(entry: Mapping) -> list[tuple[float, str]]:
-    """The (motor speed, restitution law) prediction runs a figure entry draws."""
+#: Model keys a reading may set, as the symbols of the legends (math text).
+_READING_SYMBOLS = {"omega_n": r"$\omega_n$", "zeta": r"$\zeta$", "a": "$a$",
+                    "n_eff": r"$N_{eff}$", "c3": "$C_3$", "c5": "$C_5$", "e": "$e$",
+                    "c1": "$c_1$", "c2": "$c_2$", "phi_capsize_deg": r"$\phi_c$"}
+_READING_UNITS = {"omega_n": " rad/s", "n_eff": r" s$^{-2}$", "c3": r" s$^{-2}$",
+                  "c5": r" s$^{-2}$", "phi_capsize_deg": r"$^\circ$"}
+
+
+def reading_names(cfg: Mapping | None) -> list[str]:
+    """The readings of the model predicted: :data:`DEFAULT_READING` (the ``model``
+    block as it is), then those of ``experiment.readings`` in config order."""
+    return [DEFAULT_READING, *((cfg or {}).get("readings") or {})]
+
+
+def reading_model(cfg: Mapping, reading: str) -> dict:
+    """The ``model`` block of one reading: the config's ``model`` with the reading's
+    keys set (the default reading: ``model`` unchanged)."""
+    if reading == DEFAULT_READING:
+        return dict(cfg["model"])
+    readings = cfg.get("readings") or {}
+    if reading not in readings:
+        raise ParameterError(f"reading {reading!r} is not among experiment.readings "
+                             f"({', '.join(readings) or 'none'})", key="readings")
+    return {**cfg["model"], **(readings[reading].get("model") or {})}
+
+
+def reading_labels(cfg: Mapping) -> dict[str, str]:
+    """``{reading: legend label}``: the reading's ``label`` (the default reading:
+    "identified"), then omega_n and every other key the reading sets, in math text."""
+    out = {}
+    for r in reading_names(cfg):
+        entry = {} if r == DEFAULT_READING else cfg["readings"][r]
+        model = reading_model(cfg, r)
+        keys = ["omega_n", *(k for k in (entry.get("model") or {}) if k != "omega_n")]
+        values = ", ".join(f"{_READING_SYMBOLS.get(k, k)} = {float(model[k]):g}"
+                           f"{_READING_UNITS.get(k, '')}" for k in keys if k in model)
+        out[r] = f"{entry.get('label', r)}: {values}" if values else entry.get("label", r)
+    return out
+
+
+def figure_responses(entry: Mapping) -> list[tuple[float, str, str]]:
+    """The (motor speed, restitution law, reading) prediction runs a figure entry
+    draws (only the reduction figure draws readings other than the default)."""
     kind = entry["kind"]
     if kind in _SINGLE_RUN_KINDS:
-        return [(float(entry["motor_speed"]), entry.get("law", "constant"))]
+        return [(float(entry["motor_speed"]), entry.get("law", "constant"), DEFAULT_READING)]
     if kind == "reduction":
-        return [(float(m), law) for m in entry["motor_speeds"]
-                for law in entry.get("laws", LAW_NAMES)]
+        return [(float(m), law, r) for r in entry.get("readings", [DEFAULT_READING])
+                for m in entry["motor_speeds"] for law in entry.get("laws", LAW_NAMES)]
     if kind == "restitution":
-        return [(float(m), "velocity") for m in entry["motor_speeds"]]
+        return [(float(m), "velocity", DEFAULT_READING) for m in entry["motor_speeds"]]
     return []
 
 
@@ -74,6 +126,14 @@ def check_block(cfg: Mapping) -> None:
         model_params(cfg["model"])
     except ParameterError as err:
         fail("model", err)
+    for r in (cfg.get("readings") or {}):
+        if r == DEFAULT_READING:
+            fail(f"readings.{r}", f"{r!r} is the name of the model block itself (the default "
+                 "reading); name the reading otherwise")
+        try:
+            model_params(reading_model(cfg, r))
+        except ParameterError as err:
+            fail(f"readings.{r}.model", err)
     for i, b in enumerate(cfg["barriers_deg"]):
         try:
             model_params(cfg["model"], b)
@@ -92,10 +152,13 @@ def check_block(cfg: Mapping) -> None:
         where = f"figures.{fig}"
         if entry["kind"] in _SINGLE_RUN_KINDS and entry.get("motor_speed") is None:
             fail(f"{where}.motor_speed", f"kind {entry['kind']} needs a motor_speed")
-        for m, _ in figure_responses(entry):
+        for m, _, r in figure_responses(entry):
             if m not in speeds:
                 fail(f"{where}.motor_speed", f"motor speed {m:g} rad/s is not among "
                      f"experiment.motor_speeds = {speeds}")
+            if r not in reading_names(cfg):
+                fail(f"{where}.readings", f"reading {r!r} is not among the readings "
+                     f"{reading_names(cfg)} (experiment.readings)")
         for b in list(entry.get("barriers") or []) + (
                 [entry["barrier_deg"]] if entry["kind"] == "sticking" else []):
             if float(b) not in barriers:
@@ -103,9 +166,20 @@ def check_block(cfg: Mapping) -> None:
                      f"experiment.barriers_deg = {barriers}")
 
 
-def response_file(motor_speed: float, law: str) -> str:
-    """Workflow path of the prediction run of one motor speed and restitution law."""
-    return f"results/experiment/response_N{float(motor_speed):g}_{law}.nc"
+def _reading_dir(reading: str) -> str:
+    return ("results/experiment/" if reading == DEFAULT_READING
+            else f"results/experiment/readings/{reading}/")
+
+
+def response_file(motor_speed: float, law: str, reading: str = DEFAULT_READING) -> str:
+    """Workflow path of the prediction run of one motor speed, restitution law and
+    reading of the model."""
+    return f"{_reading_dir(reading)}response_N{float(motor_speed):g}_{law}.nc"
+
+
+def calibration_file(reading: str = DEFAULT_READING) -> str:
+    """Workflow path of the wave-amplitude calibration of one reading of the model."""
+    return f"{_reading_dir(reading)}calibration.nc"
 
 
 def targets(config: Mapping) -> list[str]:
@@ -120,9 +194,10 @@ def targets(config: Mapping) -> list[str]:
 
 
 def all_response_files(cfg: Mapping | None) -> list[str]:
-    """Every prediction run: each motor speed with each restitution law."""
-    return [response_file(m, law) for m in (cfg or {}).get("motor_speeds", [])
-            for law in LAW_NAMES]
+    """Every prediction run: each reading, motor speed and restitution law (the
+    default reading first)."""
+    return [response_file(m, law, r) for r in reading_names(cfg)
+            for m in (cfg or {}).get("motor_speeds", []) for law in LAW_NAMES]
 
 
 def figure_inputs(cfg: Mapping, fig: str) -> dict[str, list[str]]:
@@ -130,7 +205,7 @@ def figure_inputs(cfg: Mapping, fig: str) -> dict[str, list[str]]:
     entry = cfg["figures"][fig]
     kind = entry["kind"]
     return {
-        "responses": [response_file(m, law) for m, law in figure_responses(entry)],
+        "responses": [response_file(m, law, r) for m, law, r in figure_responses(entry)],
         "sensitivity": ["results/experiment/sensitivity.nc"] if kind == "reduction" else [],
         "free_decay": ["results/experiment/free_decay.nc"] if kind == "free_decay" else [],
     }
@@ -153,8 +228,9 @@ def run_note(cfg: Mapping) -> str:
 
 def dataset_expectation(config: Mapping, path: str) -> dict:
     """What a consumer expects of the chapter-5 dataset ``path`` (calibration, a
-    prediction run ``response_N<motor>_<law>.nc``, sensitivity, free decay): the
-    :func:`roll.checks.expectation` of the run arguments its producing rule writes.
+    prediction run ``response_N<motor>_<law>.nc``, sensitivity, free decay; those of a
+    reading under ``readings/<name>/``): the :func:`roll.checks.expectation` of the
+    run arguments its producing rule writes.
     The prediction and sensitivity runs also hash the calibrated wave amplitude
     ``eta``, which only the calibration dataset knows: their other run arguments are
     compared one by one (``unknown=["eta"]``)."""
@@ -165,15 +241,24 @@ def dataset_expectation(config: Mapping, path: str) -> dict:
     cfg = config["experiment"]
     base = {k: cfg[k] for k in ("model", "excitation", "simulation")}
     stem = Path(path).stem
+    parts = Path(path).parts
+    reading = parts[-2] if len(parts) >= 4 and parts[-3] == "readings" else DEFAULT_READING
+    if reading != DEFAULT_READING:
+        if reading not in reading_names(cfg):
+            raise ParameterError(f"{path}: reading {reading!r} is not among experiment.readings "
+                                 f"({', '.join(reading_names(cfg)[1:]) or 'none'})", "readings")
+        base = dict(base, model=reading_model(cfg, reading))
+    rule = "" if reading == DEFAULT_READING else "_reading"
     if stem == "calibration":
-        return expectation("experiment_calibration", {**base, "calibration": cfg["calibration"]},
-                           attrs={}, variables=["eta"])
-    if stem == "free_decay":
+        return expectation(f"experiment_calibration{rule}",
+                           {**base, "calibration": cfg["calibration"]}, attrs={},
+                           variables=["eta"])
+    if reading == DEFAULT_READING and stem == "free_decay":
         return expectation("experiment_free_decay",
                            {"model": cfg["model"], "free_decay": cfg["free_decay"]}, attrs={},
                            variables=["t", "phi_linear", "phi_full"])
     barriers = cfg.get("barriers_deg", [])
-    if stem == "sensitivity":
+    if reading == DEFAULT_READING and stem == "sensitivity":
         return expectation("experiment_sensitivity",
                            {**base, "sensitivity": cfg["sensitivity"], "barriers": barriers,
                             "eta": None}, attrs={}, unknown=["eta"], variables=["reduction"])
@@ -181,11 +266,14 @@ def dataset_expectation(config: Mapping, path: str) -> dict:
             for m in cfg.get("motor_speeds", []) for law in LAW_NAMES}
     if stem not in runs:
         raise ParameterError(f"{path}: not a dataset of the experiment stage (motor speeds "
-                             f"{cfg.get('motor_speeds')}, laws {list(LAW_NAMES)})", "motor_speeds")
+                             f"{cfg.get('motor_speeds')}, laws {list(LAW_NAMES)}, readings "
+                             f"{reading_names(cfg)})", "motor_speeds")
     motor, law = runs[stem]
-    return expectation("experiment_response", {**base, "barriers": barriers, "eta": None,
-                                               "motor": motor, "law": law},
-                       attrs={"motor_speed": float(motor), "law": law,
+    extra = {} if reading == DEFAULT_READING else {"reading": reading}
+    return expectation(f"experiment_response{rule}",
+                       {**base, "barriers": barriers, "eta": None, **extra, "motor": motor,
+                        "law": law},
+                       attrs={"motor_speed": float(motor), "law": law, **extra,
                               "periods": cfg["simulation"]["periods"],
                               "steps_per_period": cfg["simulation"]["steps_per_period"]},
                        unknown=["eta"], variables=["t", "phi", "phi_max", "reduction"])

@@ -15,7 +15,7 @@ import numpy as np
 import xarray as xr
 
 from roll.analysis.spectra import amplitude_spectrum
-from roll.experiment.model import restitution_law
+from roll.experiment.model import DEFAULT_READING, restitution_law
 from roll.experiment.records import longest_stick, morlet_periods, scalogram
 from roll.experiment.theory import THESIS_PREDICTIONS
 from roll.plots import style
@@ -26,7 +26,9 @@ __all__ = [
     "fft_figure",
     "phase_figure",
     "morlet_figure",
+    "law_label",
     "sticking_figure",
+    "READING_MARKERS",
     "reduction_figure",
     "friction_figure",
     "free_decay_figure",
@@ -211,27 +213,51 @@ def morlet_figure(ds: xr.Dataset, out, thesis: str, caption: str, dt: float = 0.
     return _panels(n, draw, titles, xlab, ylab, out, thesis, caption, 2, notes)
 
 
+def law_label(law: str, e: float | None = None) -> str:
+    """The restitution law of a run in math text: "constant $e$ = 0.73" or "eq. 5.23"."""
+    if law == "constant":
+        return "constant $e$" + ("" if e is None else f" = {e:g}")
+    return r"$e(|\dot\phi_-|)$ of eq. 5.23"
+
+
 def sticking_figure(ds: xr.Dataset, case: int, out, thesis: str, caption: str,
-                    pad_s: float = 1.5):
+                    pad_s: float = 1.5, e: float | None = None):
     """3-D phase plot (t, phi, phi') around the longest sticking episode of ``case``
-    in the steady window (Fig. 5.25); the stuck samples are marked.  Without one
-    the longest episode of the whole record (e.g. during the wave build-up) is shown."""
+    in the steady window (Fig. 5.25); the episodes at rest and the impacts are
+    marked, and the title names the restitution law of the run (``e``: the
+    constant coefficient, for the title).  Without an episode at rest in the steady
+    window the steady motion around its last impact is shown, and the title says so."""
     t0, t1, ang, on_b = longest_stick(ds, case)
-    where_t = "steady window"
-    if not math.isfinite(t0):
-        t0, t1, ang, on_b = longest_stick(ds, case, steady=False)
-        where_t = "whole record"
     t = ds["t"].values
-    if not math.isfinite(t0):
-        t0 = t1 = float(ds.attrs["t_steady"])
+    t_steady = float(ds.attrs["t_steady"])
+    ti = ds["impact_time"].values[case]
+    speed = ds["impact_speed"].values[case]
+    steady_imp = np.isfinite(ti) & (ti >= t_steady)
+    rest = math.isfinite(t0)
+    if not rest:  # no rest in the steady window: its last impact a whole window shows
+        inside = steady_imp & (ti <= float(ds["t_end"].values[case]) - pad_s)
+        pick = inside if inside.any() else steady_imp
+        t0 = t1 = float(ti[pick][-1]) if pick.any() else float(t[-1]) - pad_s
     keep = (t >= t0 - pad_s) & (t <= t1 + pad_s) & np.isfinite(ds["phi"].values[case])
+    b = float(ds["barrier"].values[case])
+    hit = np.isfinite(ti) & (ti >= t0 - pad_s) & (ti <= t1 + pad_s)
+    if not math.isfinite(b):
+        hit[:] = False
     style.apply()
     from matplotlib.figure import Figure  # noqa: PLC0415
 
     fig = Figure(figsize=(style.FIG_WIDTH_IN, 0.7 * style.FIG_WIDTH_IN), layout="constrained")
     ax = fig.add_subplot(projection="3d")
-    phi, dphi = ds["phi"].values[case][keep], ds["dphi"].values[case][keep]
-    ax.plot(t[keep], phi, dphi, color=style.CYCLE[0], linewidth=0.8)
+    # the record with each impact's states just before and after it (phi'_- < 0 at the
+    # barrier phi_i < 0, phi'_+ = -e phi'_-): the jump is drawn where it happens
+    pre = -np.degrees(speed[hit])
+    post = -ds["restitution"].values[case][hit] * pre
+    tt = np.concatenate([t[keep], ti[hit], ti[hit]])
+    order = np.lexsort((np.r_[np.ones(keep.sum()), np.zeros(hit.sum()), 2 * np.ones(hit.sum())],
+                        tt))
+    phi = np.concatenate([ds["phi"].values[case][keep], np.full(2 * hit.sum(), b)])
+    dphi = np.concatenate([ds["dphi"].values[case][keep], pre, post])
+    ax.plot(tt[order], phi[order], dphi[order], color=style.CYCLE[0], linewidth=0.8)
     # episodes at rest from the event log (they may be shorter than a grid step)
     s0, s1 = ds["stick_start"].values[case], ds["stick_end"].values[case]
     s1 = np.where(np.isnan(s1) & np.isfinite(s0), float(ds["t_end"].values[case]), s1)
@@ -240,62 +266,105 @@ def sticking_figure(ds: xr.Dataset, case: int, out, thesis: str, caption: str,
     for k, j in enumerate(np.nonzero(shown)[0]):
         ax.plot([s0[j], s1[j]], [sa[j], sa[j]], [0.0, 0.0], color=style.CYCLE[1], linewidth=3,
                 marker="o", markersize=3, label="at rest" if k == 0 else None)
-    b = float(ds["barrier"].values[case])
     if math.isfinite(b):
-        tt = t[keep]
-        ax.plot(tt, np.full(tt.size, b), np.zeros(tt.size), color=style.REFERENCE_COLOUR,
+        tb = t[keep]
+        ax.plot(tb, np.full(tb.size, b), np.zeros(tb.size), color=style.REFERENCE_COLOUR,
                 linestyle="--", linewidth=0.8, label="barrier")
+        if hit.any():
+            ax.plot(ti[hit], np.full(hit.sum(), b), pre, linestyle="none", marker="v",
+                    markersize=4, color=style.CYCLE[2], label=r"impact (at $\dot\phi_-$)")
     ax.set_xlabel("time t (s)")
     ax.set_ylabel(r"roll $\phi$ (deg)")
     ax.set_zlabel(r"$\dot\phi$ (deg/s)")
+    law = law_label(ds.attrs.get("law", "constant"), e)
+    head = f"{case_title(ds, case)}, {law}"
     where = "on the barrier" if on_b else "held by dry friction"
-    if math.isfinite(ang) and t1 > t0:
-        ax.set_title(f"{case_title(ds, case)}: longest rest ({where_t}) {1e3 * (t1 - t0):.1f} ms "
+    if rest and t1 > t0:
+        ax.set_title(f"{head}\nlongest rest of the steady window: {1e3 * (t1 - t0):.1f} ms "
                      rf"{where} at $\phi$ = {ang:.1f}$^\circ$")
+    elif steady_imp.any():
+        v = np.median(speed[steady_imp])
+        ax.set_title(f"{head}\nno rest in the steady window: every impact rebounds "
+                     rf"($|\dot\phi_-|$ = {v:.2f} rad/s)")
     else:
-        ax.set_title(f"{case_title(ds, case)}: no sticking episode in the steady window")
+        ax.set_title(f"{head}\nno rest and no impact in the steady window")
     ax.legend(loc="upper left")
     return style.save(fig, out, thesis, caption)
 
 
+#: Marker of each reading of the reduction figure, in the order the readings come.
+READING_MARKERS = ("o", "^", "D", "v")
+
+
 def reduction_figure(predictions: Sequence[xr.Dataset], sensitivity: xr.Dataset | None, out,
-                     thesis: str, caption: str, thesis_points=THESIS_PREDICTIONS):
+                     thesis: str, caption: str, thesis_points=THESIS_PREDICTIONS,
+                     reading_labels: dict | None = None):
     """% reduction of the maximum positive roll against the impact angle (Fig. 5.26):
-    (a) at the calibrated wave amplitude for every motor speed and restitution law
-    given (black 2.4, grey 2.8 rad/s as in the thesis; a capsized run has no steady
-    maximum: it is left off the line and marked x / + on the top line), with the
-    thesis's two reported points; (b) the same at reduced wave
-    amplitudes (``sensitivity``)."""
+    (a) at the calibrated wave amplitude for every motor speed, restitution law and
+    reading of the model given (colour: motor speed, black 2.4 and grey 2.8 rad/s as in
+    the thesis; line and fill: the law, solid filled constant e, dashed open eq. 5.23;
+    marker: the reading, ``reading_labels`` naming it in the legend), with the thesis's
+    two reported points; a capsized run has no steady maximum: it is left off its line
+    and drawn with its marker on the top line "capsized"; (b) the same at reduced wave
+    amplitudes (``sensitivity``, the identified reading)."""
     colours = {2.4: "#000000", 2.8: "#888888", 2.2: style.CYCLE[0]}
     n = 2 if sensitivity is not None else 1
+    readings = list(dict.fromkeys(ds.attrs.get("reading", DEFAULT_READING) for ds in predictions))
+    labels = dict(reading_labels or {})
+
+    def reading_label(r):
+        if r in labels:
+            return labels[r]
+        ds = next(d for d in predictions if d.attrs.get("reading", DEFAULT_READING) == r)
+        om = ds.attrs.get("omega_n")
+        return r if om is None else rf"{r}: $\omega_n$ = {float(om):g} rad/s"
 
     def draw(ax, k):
         if k == 0:
             top = 100.0
-            n_series = len(predictions)
-            for j, ds in enumerate(predictions):
+            speeds, capsized = [], []
+            for ds in predictions:
                 ms = float(ds.attrs["motor_speed"])
                 law = ds.attrs["law"]
+                speeds.append(ms)
+                marker = READING_MARKERS[readings.index(ds.attrs.get("reading", DEFAULT_READING))
+                                         % len(READING_MARKERS)]
+                colour = colours.get(ms, style.CYCLE[3])
+                look = {"marker": marker, "color": colour, "markersize": 5,
+                        "markerfacecolor": colour if law == "constant" else "white"}
                 b = ds["barrier"].values[1:]
                 cap = ds["status"].values[1:] != 0
                 # a capsized run has no steady maximum, hence no reduction: not on the line
                 r = np.where(cap, np.nan, ds["reduction"].values[1:])
-                ls = "-" if law == "constant" else "--"
-                ax.plot(b, r, ls, marker="o", color=colours.get(ms, style.CYCLE[3]),
-                        label=rf"$N_m$ = {ms:g} rad/s, {law} $e$")
-                dx = 0.6 * (j - 0.5 * (n_series - 1))  # side by side, not on top of each other
-                ax.plot(b[cap] + dx, np.full(cap.sum(), top), linestyle="none",
-                        marker="x" if law == "constant" else "+", markersize=7,
-                        color=colours.get(ms, style.CYCLE[3]))
+                ax.plot(b, r, "-" if law == "constant" else "--", **look)
+                capsized += [(float(v), look) for v in b[cap]]
+            for v in dict.fromkeys(v for v, _ in capsized):  # side by side about the angle
+                at = [look for w, look in capsized if w == v]
+                for i, look in enumerate(at):
+                    ax.plot([v + 0.55 * (i - 0.5 * (len(at) - 1))], [top], linestyle="none", **look)
+            # the legend: one entry per motor speed, law and reading (proxies, no data)
+            for ms in dict.fromkeys(speeds):
+                ax.plot([], [], "-", color=colours.get(ms, style.CYCLE[3]),
+                        label=f"$N_m$ = {ms:g} rad/s")
             for ms, ref in (thesis_points or {}).items():
                 free = ref["free_span_deg"][1]
                 bs = sorted(ref["max_pos_deg"])
                 ax.plot(bs, [100 * (free - ref["max_pos_deg"][v]) / free for v in bs],
-                        linestyle="none", marker="s", markersize=6, markerfacecolor="none",
-                        color=colours.get(ms, "k"), label=f"thesis, $N_m$ = {ms:g} rad/s")
+                        linestyle="none", marker="s", markersize=8, markerfacecolor="none",
+                        markeredgewidth=1.2, color=colours.get(ms, "k"),
+                        label=f"thesis, $N_m$ = {ms:g} rad/s")
+            laws = dict.fromkeys(ds.attrs["law"] for ds in predictions)
+            for law in laws:
+                ax.plot([], [], "-" if law == "constant" else "--", marker="o", color="0.3",
+                        markerfacecolor="0.3" if law == "constant" else "white",
+                        label=law_label(law))
+            for i, rd in enumerate(readings):
+                ax.plot([], [], linestyle="none", marker=READING_MARKERS[i % len(READING_MARKERS)],
+                        color="0.3", label=reading_label(rd))
             ax.set_ylim(min(-50.0, ax.get_ylim()[0]), top + 8)
             ticks = [t for t in ax.get_yticks() if ax.get_ylim()[0] <= t < top - 10]
             ax.set_yticks(ticks + [top], [f"{t:g}".replace("-", "\u2212") for t in ticks] + ["capsized"])
+            ax.legend(fontsize=6, loc="upper center", bbox_to_anchor=(0.5, -0.2), ncols=3)
         else:
             s = sensitivity
             for i, law in enumerate(s["law"].values):
@@ -306,14 +375,16 @@ def reduction_figure(predictions: Sequence[xr.Dataset], sensitivity: xr.Dataset 
                     ax.plot(s["barrier"].values[1:], rr, "-" if law == "constant" else "--",
                             marker="o", markersize=3, color=style.CYCLE[kk % len(style.CYCLE)],
                             label=(rf"{sc:g} $\eta$" if i == 0 else None))
+            ax.legend(fontsize=6, loc="upper center", bbox_to_anchor=(0.5, -0.2),  # below
+                      ncols=3)
         ax.axhline(0.0, color=style.REFERENCE_COLOUR, linewidth=0.6)
-        ax.legend(fontsize=6, loc="upper center", bbox_to_anchor=(0.5, -0.2),  # below the axes
-                  ncols=3)
 
-    titles = ["calibrated wave amplitude (x, +: capsized runs, which have no reduction)",
+    ident = reading_label(DEFAULT_READING) if DEFAULT_READING in readings else DEFAULT_READING
+    titles = ["calibrated wave amplitude (markers on the top line: capsized runs, "
+              "which have no reduction)",
               "" if sensitivity is None else
-              rf"$N_m$ = {sensitivity.attrs['motor_speed']:g} rad/s, reduced wave amplitude "
-              "(solid: constant e, dashed: eq. 5.23)"]
+              rf"$N_m$ = {sensitivity.attrs['motor_speed']:g} rad/s, reduced wave amplitude, "
+              f"{ident}\n(solid: constant $e$, dashed: eq. 5.23)"]
     return _panels(n, draw, titles[:n], r"impact angle $\phi_i$ (deg)", "reduction (%)", out,
                    thesis, caption, ncols=1, panel_aspect=0.55)
 
@@ -416,7 +487,8 @@ def draw_figure(entry: dict, data: dict, settings: dict, out, caption: str):
     """Draw the chapter-5 figure described by a config ``entry`` (its ``kind``,
     ``thesis`` and options) from ``data``: lists of datasets under ``responses``
     (prediction datasets, in the order the entry names them), ``sensitivity`` and
-    ``free_decay``.  ``settings`` holds the config's ``model`` and ``morlet`` blocks."""
+    ``free_decay``.  ``settings`` holds the config's ``model`` and ``morlet`` blocks
+    and, for the reduction figure, ``reading_labels`` ({reading: legend label})."""
     kind, thesis = entry["kind"], entry["thesis"]
     resp = data.get("responses", [])
     if kind in ("time_history", "fft", "phase"):
@@ -433,10 +505,12 @@ def draw_figure(entry: dict, data: dict, settings: dict, out, caption: str):
     if kind == "sticking":
         ds = resp[0]
         return sticking_figure(ds, _case_indices(ds, [entry["barrier_deg"]])[1], out, thesis,
-                               caption, pad_s=entry.get("pad_s", 1.5))
+                               caption, pad_s=entry.get("pad_s", 1.5),
+                               e=settings["model"].get("e"))
     if kind == "reduction":
         sens = data.get("sensitivity") or [None]
-        return reduction_figure(resp, sens[0], out, thesis, caption)
+        return reduction_figure(resp, sens[0], out, thesis, caption,
+                                reading_labels=settings.get("reading_labels"))
     model = settings["model"]
     if kind == "friction":
         return friction_figure(model["n_eff"], out, thesis, caption)
