@@ -16,6 +16,7 @@ def test_figure_rule_refuses_a_dataset_of_another_model(tmp_path):
     repo = copy_repo(tmp_path)
     names = ["elastic_nu0.88_e1", "eqdamp_nu0.88_e0.8", "model1_nu0.88_e0.8", "model2_nu0.88_e0.8",
              "rk_nu0.88_e0.8"]
+    names += [f"{n}_N80" for n in names]  # the long-run twins (basins.sf.periods_long)
     (repo / "results/sf").mkdir(parents=True)
     for n in names:  # a Model 1 sweep under every name, the elastic one read first
         shutil.copyfile(ROOT / "tests/golden/sf_model1_nu0.88_e0.8.nc", repo / f"results/sf/{n}.nc")

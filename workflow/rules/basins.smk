@@ -7,6 +7,8 @@ figures and results/tables/basin_thresholds.csv.  Every sweep is one NetCDF
 (dimension a, or (nu, a) for an integrity chart), computed in config-set chunks
 that are concatenated exactly (chunking never changes the data); a sweep of one
 chunk is a single job (basin_sweep_sf / map_sweep) with nothing to gather.
+Every S_f sweep <sweep> (basins.sf.periods) has a long-run twin <sweep>_N<P>
+(P = basins.sf.periods_long), made by the same rules, drawn beside it.
 
 * basin_sweep               basins at the amplitudes the basin figures show
 * basin_sweep_sf            an S_f(a) sweep in one job (script basin_sweep.py)
@@ -72,7 +74,7 @@ if BASINS["sf"]["chunks"] == 1:
         resources:
             mem_mb=1000,
         wildcard_constraints:
-            sweep=one_of(BASIN_PLAN.sf_sweeps),
+            sweep=one_of(BASIN_PLAN.sf_all()),
         conda:
             "../envs/roll.yaml"
         script:
@@ -100,7 +102,7 @@ else:
         resources:
             mem_mb=1000,
         wildcard_constraints:
-            sweep=one_of(BASIN_PLAN.sf_sweeps),
+            sweep=one_of(BASIN_PLAN.sf_all()),
             i=r"\d+",
         conda:
             "../envs/roll.yaml"
@@ -122,7 +124,7 @@ else:
         log:
             "results/logs/sf/{sweep}_gather.log",
         wildcard_constraints:
-            sweep=one_of(BASIN_PLAN.sf_sweeps),
+            sweep=one_of(BASIN_PLAN.sf_all()),
         conda:
             "../envs/roll.yaml"
         script:
@@ -230,7 +232,7 @@ rule convergence:
 rule basin_figure:
     """Figures of kinds grid, basins, stability_fraction, stability_boundary, convergence."""
     input:
-        data=lambda w: BF.figure_inputs(FIGURES[w.fig]),
+        data=lambda w: BF.figure_inputs(FIGURES[w.fig], BASINS["sf"]["periods_long"]),
         lib=lib_deps("workflow/scripts/basin_figure.py"),
     output:
         report(

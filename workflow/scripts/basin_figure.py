@@ -12,6 +12,6 @@ from roll.plots.basins import FIGURES  # noqa: E402
 one_line_errors()
 sm = snakemake  # noqa: F821
 entry = sm.params.figure
-FIGURES[entry["kind"]](out=sm.output[0], caption=plain_caption(sm.params.caption),
+FIGURES[entry["kind"]](out=sm.output[0],
                        **figure_arguments(entry, by_name(sm.input.data, sm.params.expect),
-                                          sm.params.physics))
+                                          sm.params.physics, plain_caption(sm.params.caption)))

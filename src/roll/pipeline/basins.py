@@ -16,7 +16,9 @@ Figure kinds handled here:
 ``stability_fraction``
     S_f against a.  ``panels`` (each with optional ``nu``, ``title``) of
     ``curves`` (each ``model``, ``e``, optional ``nu``, ``label``); every curve is
-    one S_f sweep over the ``basins.sf`` a-grid.
+    one S_f sweep over the ``basins.sf`` a-grid after ``basins.sf.periods`` forcing
+    periods, drawn beside the same sweep after ``basins.sf.periods_long`` periods
+    (the run-length check; dataset ``<sweep>_N<periods_long>``, none if null).
 ``stability_boundary``
     Fig. 4.31: erosion-onset and full-erosion amplitudes against nu for the
     ``models`` listed, with one integrity chart S_f(nu, a) per model.
@@ -50,6 +52,12 @@ THRESHOLD_COLUMNS = ["source", "model", "e", "nu", "erosion_onset", "full_erosio
 def sweep_name(model: str, nu: float, e: float) -> str:
     """File stem of the basin or S_f sweep of (model, nu, e)."""
     return f"{model}_nu{format_number(nu)}_e{format_number(e)}"
+
+
+def sf_long_name(sweep: str, periods: int) -> str:
+    """File stem of the long-run twin of S_f sweep ``sweep`` (``periods`` forcing
+    periods): ``elastic_nu0.88_e1`` -> ``elastic_nu0.88_e1_N400``."""
+    return f"{sweep}_N{int(periods)}"
 
 
 def map_name(model: str, e: float) -> str:
@@ -110,6 +118,14 @@ def sf_sweeps(figures: Mapping) -> dict[str, dict]:
     return out
 
 
+def sf_long_sweeps(figures: Mapping, periods: int | None) -> dict[str, dict]:
+    """The long-run twin of every S_f sweep (:func:`sf_long_name`): name -> (model,
+    nu, e); none when ``periods`` (``basins.sf.periods_long``) is None."""
+    if periods is None:
+        return {}
+    return {sf_long_name(n, periods): spec for n, spec in sf_sweeps(figures).items()}
+
+
 def maps(figures: Mapping) -> dict[str, dict]:
     """Every integrity chart the ``stability_boundary`` figures need: name -> (model, e)."""
     out = {}
@@ -148,7 +164,9 @@ def params(spec: Mapping, physics: Mapping, **override) -> RollParams:
 
 @dataclass
 class Plan:
-    """The sweeps, S_f sweeps, integrity charts and convergence cases of a config."""
+    """The sweeps, S_f sweeps (``sf_sweeps`` after ``basins.sf.periods``, their
+    twins ``sf_long`` after ``basins.sf.periods_long``, both on the a-grid ``sf_a``),
+    integrity charts and convergence cases of a config."""
 
     basin_sweeps: dict
     sf_sweeps: dict
@@ -157,6 +175,11 @@ class Plan:
     map_nu: np.ndarray
     map_a: np.ndarray
     convergence: dict
+    sf_long: dict
+
+    def sf_all(self) -> dict:
+        """Every S_f sweep, the N = ``periods`` ones and their long twins."""
+        return {**self.sf_sweeps, **self.sf_long}
 
 
 def plan(config: Mapping) -> Plan:
@@ -167,7 +190,8 @@ def plan(config: Mapping) -> Plan:
                 maps=maps(figures), sf_a=grid(sf["a_min"], sf["a_max"], sf["a_step"]),
                 map_nu=grid(m["nu_min"], m["nu_max"], m["nu_step"]),
                 map_a=grid(m["a_min"], m["a_max"], m["a_step"]),
-                convergence={f"case{i}": c for i, c in enumerate(b["convergence"]["cases"])})
+                convergence={f"case{i}": c for i, c in enumerate(b["convergence"]["cases"])},
+                sf_long=sf_long_sweeps(figures, sf.get("periods_long")))
 
 
 def targets(config: Mapping) -> list[str]:
@@ -187,7 +211,7 @@ def datasets(config: Mapping) -> list[str]:
     """Every dataset of the stage (for stages that read them, e.g. the claims report)."""
     p = plan(config)
     return ([f"results/basins/{n}.nc" for n in p.basin_sweeps]
-            + [f"results/sf/{n}.nc" for n in p.sf_sweeps]
+            + [f"results/sf/{n}.nc" for n in p.sf_all()]
             + [f"results/maps/{n}.nc" for n in p.maps])
 
 
@@ -206,9 +230,13 @@ def basin_run(config: Mapping, p: Plan, sweep: str) -> dict:
 
 
 def sf_run(config: Mapping, p: Plan, sweep: str, a) -> dict:
-    """Run arguments of S_f sweep ``sweep`` at the amplitudes ``a``."""
+    """Run arguments of S_f sweep ``sweep`` (one of ``p.sf_sweeps``, after
+    ``basins.sf.periods``, or of ``p.sf_long``, after ``periods_long``) at the
+    amplitudes ``a``."""
     sf = config["basins"]["sf"]
-    return run_arguments(p.sf_sweeps[sweep], config, a=a, n=sf["n"], periods=sf["periods"],
+    long = sweep in p.sf_long
+    return run_arguments((p.sf_long if long else p.sf_sweeps)[sweep], config, a=a, n=sf["n"],
+                         periods=sf["periods_long"] if long else sf["periods"],
                          window=2, max_attractors=1)
 
 
@@ -227,14 +255,18 @@ def convergence_run(config: Mapping, p: Plan, case: str) -> dict:
                          steps_values=c["steps_per_period"])
 
 
-def figure_inputs(entry: Mapping) -> list[str]:
-    """The datasets a basin-type figure draws (none for ``grid``)."""
+def figure_inputs(entry: Mapping, periods_long: int | None = None) -> list[str]:
+    """The datasets a basin-type figure draws (none for ``grid``); a
+    ``stability_fraction`` figure also the long-run twins after ``periods_long``
+    forcing periods (``basins.sf.periods_long``; none if None)."""
     kind = entry["kind"]
     if kind == "basins":
         names = {sweep_name(p["model"], p["nu"], p["e"]) for p in basin_panels(entry)}
         return [f"results/basins/{n}.nc" for n in sorted(names)]
     if kind == "stability_fraction":
         names = {sweep_name(c["model"], c["nu"], c["e"]) for cs in sf_panels(entry) for c in cs}
+        if periods_long is not None:
+            names |= {sf_long_name(n, periods_long) for n in names}
         return [f"results/sf/{n}.nc" for n in sorted(names)]
     if kind == "stability_boundary":
         return [f"results/maps/{map_name(m['model'], m['e'])}.nc" for m in entry["models"]]
@@ -256,22 +288,125 @@ def basin_figure_panels(entry: Mapping, sweeps_by_name: Mapping) -> list[dict]:
     return out
 
 
-def sf_figure_panels(entry: Mapping, sweeps_by_name: Mapping) -> list[dict]:
-    """Arguments of :func:`roll.plots.basins.sf_panels`, with the 95 % Wilson interval
-    of every S_f (n_safe of the n_inside grid points)."""
+def sf_curve(ds) -> dict:
+    """One S_f run of :func:`roll.plots.basins.sf_panels`: a, S_f, the 95 % Wilson
+    interval [lo, hi] of n_safe of the n_inside grid points, and the run length."""
     from roll.analysis.intervals import wilson_interval  # noqa: PLC0415
+
+    lo, hi = wilson_interval(ds.n_safe.values, int(ds.attrs["n_inside"]))
+    return dict(a=ds.a.values, sf=ds.stability_fraction.values, lo=lo, hi=hi,
+                periods=int(ds.attrs["periods"]))
+
+
+def long_twin(name: str, sweeps_by_name: Mapping):
+    """The long-run twin of sweep ``name`` among ``sweeps_by_name`` (stems as
+    :func:`sf_long_name` writes them), or None."""
+    twins = [k for k in sweeps_by_name
+             if k.startswith(f"{name}_N") and k[len(name) + 2:].isdigit()]
+    if len(twins) > 1:
+        raise ParameterError(f"S_f sweep {name} has several long-run twins {sorted(twins)}",
+                             "periods_long")
+    return sweeps_by_name[twins[0]] if twins else None
+
+
+def sf_figure_panels(entry: Mapping, sweeps_by_name: Mapping) -> list[dict]:
+    """Arguments of :func:`roll.plots.basins.sf_panels`: per curve the N-period run
+    (:func:`sf_curve`) and, where ``sweeps_by_name`` holds it (:func:`long_twin`),
+    its long-run twin under ``long``."""
     panels = []
     for panel, curves in zip(entry["panels"], sf_panels(entry)):
         cs = []
         for c in curves:
-            ds = sweeps_by_name[sweep_name(c["model"], c["nu"], c["e"])]
-            lo, hi = wilson_interval(ds.n_safe.values, int(ds.attrs["n_inside"]))
-            cs.append(dict(a=ds.a.values, sf=ds.stability_fraction.values, lo=lo, hi=hi,
-                           label=c["label"]))
+            name = sweep_name(c["model"], c["nu"], c["e"])
+            curve = dict(sf_curve(sweeps_by_name[name]), label=c["label"])
+            twin = long_twin(name, sweeps_by_name)
+            if twin is not None:
+                curve["long"] = sf_curve(twin)
+            cs.append(curve)
         nus = {format_number(c["nu"]) for c in curves}
         title = panel.get("title") or (f"nu = {nus.pop()}" if len(nus) == 1 else "")
         panels.append(dict(title=title, curves=cs))
     return panels
+
+
+def _values_at(run: Mapping, a: float) -> float:
+    """S_f of ``run`` at amplitude ``a`` (NaN if its grid lacks it)."""
+    hit = np.flatnonzero(np.isclose(np.asarray(run["a"], float), a, rtol=0, atol=1e-9))
+    return float(run["sf"][hit[0]]) if hit.size else float("nan")
+
+
+def sf_features(run: Mapping) -> dict:
+    """What a caption says of one S_f(a) run ``{"a", "sf", "lo", "hi"}``: the deepest
+    dip below full erosion that a rise beyond both Wilson intervals follows (``dip``,
+    ``rebound``: amplitudes, NaN if none), the first full erosion (``full``), the
+    first amplitude above it with S_f > 0 again (``back``, from
+    :mod:`roll.mapping.charts`) and the largest S_f above it (``peak``; NaN if none)."""
+    from roll.mapping.charts import erosion_recovery, erosion_thresholds  # noqa: PLC0415
+
+    a, sf = np.asarray(run["a"], float), np.asarray(run["sf"], float)
+    lo, hi = np.asarray(run["lo"], float), np.asarray(run["hi"], float)
+    _, full = erosion_thresholds(a, sf)
+    end = int(np.flatnonzero(sf == 0.0)[0]) if np.any(sf == 0.0) else a.size
+    best, dip, rebound = 0.0, float("nan"), float("nan")
+    for j in range(1, end):
+        i = int(np.argmin(sf[:j]))
+        if lo[j] > hi[i] and sf[j] - sf[i] > best and np.any(sf[:i] > sf[i]):
+            best, dip, rebound = sf[j] - sf[i], float(a[i]), float(a[j])
+    back = erosion_recovery(a, sf)
+    peak = float(a[end + int(np.argmax(sf[end:]))]) if np.isfinite(back) else float("nan")
+    return dict(dip=dip, rebound=rebound, full=full, back=back, peak=peak)
+
+
+def _sf_text(value: float) -> str:
+    """S_f in a caption: 3 decimals, 4 below 0.01 (one grid point is about 0.0005)."""
+    return f"{value:.4f}" if 0 < value < 0.01 else f"{value:.3f}"
+
+
+def sf_curve_note(curve: Mapping) -> str:
+    """One plain-text clause on a curve of :func:`sf_figure_panels` with a long-run
+    twin: where S_f after N_long periods falls below the Wilson interval of the N
+    run (most at which a), the dip and rebound (:func:`sf_features` of the N run,
+    with the N_long values there), full erosion and where basins re-emerge above it."""
+    f, run, twin = format_number, curve, curve["long"]
+    n, m = run["periods"], twin["periods"]
+    feat, feat_long = sf_features(run), sf_features(twin)
+
+    def both(a):
+        return (f"{_sf_text(_values_at(run, a))} (N = {n}) / "
+                f"{_sf_text(_values_at(twin, a))} (N = {m})")
+
+    def pair(key):
+        return " / ".join(f"{f(x[key]) if np.isfinite(x[key]) else 'none on the grid'} (N = {k})"
+                          for x, k in ((feat, n), (feat_long, m)))
+
+    below = [(_values_at(run, a) - _values_at(twin, a), a)
+             for a, lo in zip(run["a"], run["lo"]) if _values_at(twin, a) < lo]
+    if below:
+        a_fall = max(below)[1]
+        parts = [f"after N = {m} periods S_f lies below the N = {n} Wilson interval at "
+                 f"{len(below)} of {len(run['a'])} amplitudes, most at a = {f(a_fall)}: "
+                 f"{both(a_fall)}"]
+    else:
+        parts = [f"S_f after N = {m} periods lies within the N = {n} Wilson interval at every a"]
+    if np.isfinite(feat["dip"]):
+        parts.append(f"dip at a = {f(feat['dip'])} to {both(feat['dip'])}, rebound at "
+                     f"a = {f(feat['rebound'])} to {both(feat['rebound'])}")
+    if np.isfinite(feat["full"]) or np.isfinite(feat_long["full"]):
+        text = f"S_f = 0 first at a = {pair('full')}"
+        if np.isfinite(feat["back"]) or np.isfinite(feat_long["back"]):
+            top = feat["peak"] if np.isfinite(feat["peak"]) else feat_long["peak"]
+            text += (f", S_f > 0 again above it (basins re-emerge above full erosion) from "
+                     f"a = {pair('back')}, at most {both(top)} at a = {f(top)}")
+        parts.append(text)
+    return f"{curve['label']}: " + "; ".join(parts)
+
+
+def sf_note(panels: list[dict]) -> str:
+    """Plain-text sentences appended to the caption of a ``stability_fraction``
+    figure, read from the data it draws (:func:`sf_curve_note` of every curve with a
+    long-run twin; empty if none has one)."""
+    notes = [sf_curve_note(c) for p in panels for c in p["curves"] if "long" in c]
+    return ("From the data drawn: " + ". ".join(notes) + ".") if notes else ""
 
 
 def boundary_models(entry: Mapping, maps_by_name: Mapping) -> list[dict]:
@@ -383,10 +518,16 @@ def convergence_studies(data: Mapping) -> list[dict]:
     return studies
 
 
-def figure_arguments(entry: Mapping, data: Mapping, physics: Mapping) -> dict:
-    """Keyword arguments (all but ``out`` and ``caption``) of
-    ``roll.plots.basins.FIGURES[entry["kind"]]`` from the figure's datasets ``data``
-    (:func:`by_name` of :func:`figure_inputs`)."""
+def figure_arguments(entry: Mapping, data: Mapping, physics: Mapping, caption: str) -> dict:
+    """Keyword arguments (all but ``out``) of ``roll.plots.basins.FIGURES[entry["kind"]]``
+    from the figure's datasets ``data`` (:func:`by_name` of :func:`figure_inputs`) and
+    its plain-text ``caption`` (a ``stability_fraction`` figure's gets :func:`sf_note`)."""
+    args = _kind_arguments(entry, data, physics)
+    note = args.pop("note", "")
+    return dict(args, caption=f"{caption} {note}".strip())
+
+
+def _kind_arguments(entry: Mapping, data: Mapping, physics: Mapping) -> dict:
     kind, thesis = entry["kind"], entry["thesis"]
     if kind == "grid":
         from roll.mapping.sampling import basin_grid  # noqa: PLC0415
@@ -399,8 +540,9 @@ def figure_arguments(entry: Mapping, data: Mapping, physics: Mapping) -> dict:
         return dict(panels=basin_figure_panels(entry, data), thesis_figure=thesis,
                     ncols=entry.get("ncols", 2))
     if kind == "stability_fraction":
-        return dict(panels=sf_figure_panels(entry, data), thesis_figure=thesis,
-                    ncols=entry.get("ncols", 1))
+        panels = sf_figure_panels(entry, data)
+        return dict(panels=panels, thesis_figure=thesis, ncols=entry.get("ncols", 1),
+                    note=sf_note(panels))
     if kind == "stability_boundary":
         return dict(models=boundary_models(entry, data), thesis_figure=thesis)
     if kind == "convergence":

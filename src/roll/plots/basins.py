@@ -13,6 +13,8 @@ from collections.abc import Sequence
 
 import numpy as np
 from matplotlib.colors import ListedColormap
+from matplotlib.lines import Line2D
+from matplotlib.patches import Patch
 
 from roll.physics import grazing_orbit
 from roll.plots import style
@@ -82,20 +84,38 @@ def basin_panels(panels: Sequence[dict], out, thesis_figure, caption, ncols=2):
 
 def sf_panels(panels: Sequence[dict], out, thesis_figure, caption, ncols=1):
     """Stability fraction against a.  Each panel ``{"title", "curves": [{"a", "sf",
-    "lo", "hi", "label"}]}``; error bars are the 95 % Wilson intervals [lo, hi] of the
-    grid's sampling error (which do not vanish at S_f = 0 or 1)."""
+    "lo", "hi", "label"}]}``, the 95 % Wilson interval [lo, hi] of the grid's
+    sampling error (which does not vanish at S_f = 0 or 1) drawn as a band.  A curve
+    with a long-run twin (``"periods"`` and ``"long": {"a", "sf", "lo", "hi",
+    "periods"}``) is drawn solid after its ``periods`` and dashed, same colour, after
+    the twin's; the legend then names both run lengths.  Without twins each curve
+    gets the next colour and line style."""
     panels = list(panels)
-    handles = {}
+    handles: dict = {}
+    lengths: dict = {}
+    twins = any("long" in c for p in panels for c in p["curves"])
+
+    def band(ax, c, color, ls, lw=1.2, alpha=1.0, label=None):
+        ax.fill_between(c["a"], c["lo"], c["hi"], color=color, alpha=0.2 * alpha, lw=0)
+        (h,) = ax.plot(c["a"], c["sf"], color=color, linestyle=ls, lw=lw, alpha=alpha,
+                       label=label)
+        return h
 
     def draw(ax, i):
         for j, c in enumerate(panels[i]["curves"]):
             st = style.series_style(j)
-            err = np.vstack([np.asarray(c["sf"]) - c["lo"], np.asarray(c["hi"]) - c["sf"]])
-            h = ax.errorbar(c["a"], c["sf"], yerr=err, color=st["color"],
-                            linestyle=st["linestyle"], lw=1.0, elinewidth=0.6, capsize=1.5,
-                            label=c["label"])
-            handles.setdefault(c["label"], h)
+            ls = "-" if twins else st["linestyle"]
+            handles.setdefault(c["label"], band(ax, c, st["color"], ls, label=c["label"]))
+            if twins:
+                lengths.setdefault(("-", c["periods"]), None)
+            if "long" in c:
+                band(ax, c["long"], st["color"], "--", lw=1.0, alpha=0.75)
+                lengths.setdefault(("--", c["long"]["periods"]), None)
         ax.set_ylim(-0.03, 1.03)
+        if i == len(panels) - 1:  # the legend's run lengths and band, after the curves
+            for ls, n in lengths:
+                handles[f"$N = {n}$ periods"] = Line2D([], [], color="black", linestyle=ls, lw=1.0)
+            handles["95 % Wilson interval"] = Patch(color="0.6", alpha=0.5, lw=0)
 
     return style.panel_figure(len(panels), draw, titles=[p["title"] for p in panels], xlabel=A_LABEL,
                          ylabel=SF_LABEL, out=out, thesis_figure=thesis_figure, caption=caption,
