@@ -105,3 +105,40 @@ def test_zeta_eq_check_dataset():
                                rtol=1e-14)
     for name in ds.variables:
         assert ds[name].attrs["units"] and ds[name].attrs["long_name"]
+
+
+@pytest.mark.parametrize("eps", [-0.6, -0.4, 0.0, 0.3])
+def test_impact_response_follows_eqs_4_19_to_4_21(eps):
+    """Fig. 4.35: each arc leaves and meets the barrier at eps, peaks at phi_A = 1, lasts
+    T of eq. 4.21 (also found by integrating the arc) and is sent back with its rate
+    reversed; the part cut off lies below the barrier."""
+    import math
+
+    from roll.eqdamp.theory import impact_response
+
+    ds = impact_response(eps, arcs=3, n_per_arc=2001)
+    T = math.pi - 2.0 * math.asin(eps)
+    assert ds.attrs["arc_time_formula"] == pytest.approx(T, abs=1e-15)
+    assert ds.attrs["arc_time_numerical"] == pytest.approx(T, abs=1e-9)
+    assert ds.attrs["impact_speed_numerical"] == pytest.approx(math.sqrt(1 - eps**2), abs=1e-9)
+    assert np.allclose(ds["tau_impact"].values, T * np.arange(1, 4), atol=1e-12)
+    phi, dphi = ds["phi"].values, ds["dphi"].values
+    assert phi.max() == pytest.approx(1.0, abs=1e-6) and phi.min() == pytest.approx(eps, abs=1e-12)
+    assert np.allclose(phi[::2001], eps, atol=1e-12)  # every arc starts at the barrier
+    assert np.allclose(dphi[2000::2001], -math.sqrt(1 - eps**2), atol=1e-12)  # meets it
+    free = ds["phi_free"].values
+    assert np.isfinite(free).sum() > 0 and np.nanmax(free) <= eps + 1e-12
+    assert np.nanmin(free) == pytest.approx(-1.0, abs=1e-4)
+    assert ds.attrs["impact_loss_formula"] == 0.0
+
+
+def test_impact_response_inelastic_arcs_shrink_by_e():
+    """With e < 1 each impact multiplies the rate by e; the first loss is eq. 4.26's."""
+    from roll.eqdamp.theory import impact_response
+
+    ds = impact_response(-0.4, e=0.8, arcs=4)
+    v = ds["speed_impact"].values
+    assert np.allclose(v[1:] / v[:-1], 0.8, rtol=1e-12)
+    assert ds.attrs["impact_loss_formula"] == pytest.approx(0.5 * (1 - 0.16) * (0.64 - 1))
+    with pytest.raises(ParameterError, match="eps"):
+        impact_response(1.0)

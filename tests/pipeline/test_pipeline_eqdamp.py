@@ -99,3 +99,28 @@ def test_run_qi_is_hashed_not_the_physics_qi():
     second = P.dataset_expectation(config, "results/eqdamp/runs/r1.nc")
     assert second["inputs"]["qi"] == -0.3
     assert first["input_hash"] != second["input_hash"]
+
+
+def test_impact_arc_figure_of_fig_4_35():
+    """Kind impact_arc (Fig. 4.35): its own dataset, arguments with defaults, run note,
+    the expectation hashing its arguments only, and eps required by the check."""
+    physics = {"zeta": 0.01, "gamma": 0.005, "c3": -1.1, "c5": 0.1, "qi": -0.2,
+               "q_capsize": 1.0}
+    numerics = {"steps_per_period": 64, "max_events_per_step": 256}
+    cfg = _config()
+    cfg["figures"]["fig4_35"] = {"kind": "impact_arc", "thesis": "4.35", "eps": -0.4}
+    P.check_block(cfg, physics, numerics)
+    assert P.impact_arc_figures(cfg) == ["fig4_35"] and P.impact_arc_figures(None) == []
+    assert P.figure_inputs(cfg, "fig4_35") == ["results/eqdamp/impact_arc_fig4_35.nc"]
+    assert P.impact_arc_args(cfg, "fig4_35") == {"eps": -0.4, "e": 1.0, "arcs": 3}
+    note = P.run_note(cfg, "fig4_35", numerics)
+    assert note.startswith("*Computed:* eq. 4.19") and "-0.4" in note and "3 arcs" in note
+    exp = P.dataset_expectation({"eqdamp": cfg, "physics": physics, "numerics": numerics},
+                                "results/eqdamp/impact_arc_fig4_35.nc")
+    assert exp["rule"] == "eqdamp_impact_arc" and exp["inputs"] == {"eps": -0.4, "e": 1.0, "arcs": 3}
+    with pytest.raises(ParameterError, match="no figure 'fig9' of kind impact_arc"):
+        P.dataset_expectation({"eqdamp": cfg, "physics": physics, "numerics": numerics},
+                              "results/eqdamp/impact_arc_fig9.nc")
+    del cfg["figures"]["fig4_35"]["eps"]
+    with pytest.raises(ParameterError, match=r"eqdamp\.figures\.fig4_35\.eps: eps is required"):
+        P.check_block(cfg, physics, numerics)

@@ -57,3 +57,20 @@ def test_figure_call_rejects_an_unknown_kind(run_e05):
     with pytest.raises(ParameterError) as info:
         P.figure_call({"kind": "spiral"}, [run_e05], 10)
     assert info.value.key == "kind"
+
+
+def test_impact_arc_figure_passes_the_figure_check(tmp_path, monkeypatch):
+    """Fig. 4.35 (kind impact_arc) from its dataset, through figure_call, with the
+    automated figure check enforced (ROLL_FIGURE_CHECK=1)."""
+    from PIL import Image
+
+    from roll.eqdamp.theory import impact_response
+
+    monkeypatch.setenv("ROLL_FIGURE_CHECK", "1")
+    for e in (1.0, 0.8):
+        entry = {"kind": "impact_arc", "thesis": "4.35", "eps": -0.4, "e": e, "arcs": 3}
+        args, kw = P.figure_call(entry, [impact_response(-0.4, e=e)], 10)
+        assert kw == {}
+        out = plots.FIGURES["impact_arc"](*args, tmp_path / f"fig4_35_{e}.png", "4.35", "caption")
+        with Image.open(out) as img:
+            assert img.info["Title"] == "Fig. 4.35"

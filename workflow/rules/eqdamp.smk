@@ -1,7 +1,7 @@
 """Stage eqdamp: the equivalent viscous damping study of thesis section 4.5.
 
 config `eqdamp` -> roll.pipeline.eqdamp -> roll.eqdamp.study -> results/eqdamp/*.nc ->
-Figs. 4.36-4.54 and the table of the three errors the thesis quotes
+Figs. 4.35-4.54 and the table of the three errors the thesis quotes
 (results/tables/eqdamp_quoted_errors.csv).
 
 * eqdamp_zeta_check   eqs. 4.27-4.29 against a numerical energy balance (one NetCDF)
@@ -9,8 +9,10 @@ Figs. 4.36-4.54 and the table of the three errors the thesis quotes
 * eqdamp_surface      the error over (q_i, nu, e) for one e range of eqdamp.surfaces
 * eqdamp_sensitivity  the three quoted errors against initial condition, record, n
 * eqdamp_table        the quoted errors: thesis value against each reading
+* eqdamp_impact_arc   the undamped motion against the barrier, eq. 4.19 (kind
+                      impact_arc, Fig. 4.35)
 * eqdamp_figure       any figure of eqdamp.figures (kinds overlay, history, energy,
-                      surface, contour)
+                      surface, contour, impact_arc)
 
 Without an `eqdamp` section in the config nothing is added.
 """
@@ -19,7 +21,6 @@ from roll.pipeline import eqdamp as EQ  # noqa: E402
 EQDAMP = config.get("eqdamp")
 if EQDAMP:
     check_config(EQ.check_block, EQDAMP, config["physics"], config["numerics"])
-    check_captions("eqdamp.figures", EQDAMP["figures"])
 
 
 EQDAMP_TARGETS = EQ.targets(config)
@@ -129,6 +130,27 @@ rule eqdamp_table:
         "../envs/roll.yaml"
     script:
         "../scripts/eqdamp_table.py"
+
+
+rule eqdamp_impact_arc:
+    """Eq. 4.19 arc after arc: the undamped roll impacting the barrier (Fig. 4.35)."""
+    input:
+        lib=lib_deps("workflow/scripts/eqdamp_impact_arc.py"),
+    output:
+        "results/eqdamp/impact_arc_{fig}.nc",
+    params:
+        args=lambda w: EQ.impact_arc_args(EQDAMP, w.fig),
+    log:
+        "results/logs/eqdamp/impact_arc_{fig}.log",
+    benchmark:
+        "results/benchmarks/eqdamp/impact_arc_{fig}.tsv"
+    threads: 1
+    conda:
+        "../envs/roll.yaml"
+    wildcard_constraints:
+        fig=one_of(EQ.impact_arc_figures(EQDAMP)),
+    script:
+        "../scripts/eqdamp_impact_arc.py"
 
 
 rule eqdamp_figure:

@@ -10,6 +10,8 @@ the barrier), the impact loss (1/2) v_-^2 (e^2 - 1) is set against
 -2 zeta omega_n int phi'^2 dt over the undamped arc (the thesis's assumption, eq. 4.18),
 and also against the loss of the *damped* arc (the exact equivalent damping).
 :func:`zeta_eq_check` tabulates both over a grid of (e, eps).
+:func:`impact_response` is the motion the derivation starts from (Fig. 4.35, eq. 4.19):
+the undamped oscillator impacting the barrier, arc after arc.
 
 The model that uses the result, eqdamp (eqs. 4.30-4.31), is :mod:`roll.models.eqdamp`.
 """
@@ -32,6 +34,7 @@ __all__ = [
     "EnergyBalance",
     "energy_balance",
     "zeta_eq_check",
+    "impact_response",
 ]
 
 
@@ -217,3 +220,65 @@ def zeta_eq_check(e_values: Sequence[float], eps_values: Sequence[float],
                "omega_n": omega_n},
     )
 
+
+
+def impact_response(eps: float, e: float = 1.0, arcs: int = 3, n_per_arc: int = 400,
+                    rtol: float = 1e-12) -> xr.Dataset:
+    """Fig. 4.35: the undamped linear oscillator impacting a barrier at phi_i = eps phi_A
+    (eqs. 4.19-4.21, omega_n t and phi / phi_A, phi_A the amplitude of the first arc).
+
+    Each arc leaves the barrier with speed v_k, phi = A_k sin(t + arcsin(eps / A_k))
+    with A_k = sqrt(eps^2 + v_k^2) (eq. 4.19), and returns after T_k = pi -
+    2 arcsin(eps / A_k) (eq. 4.21) with speed -v_k; the impact sends it back with
+    v_{k+1} = e v_k (e = 1: every arc the same).  ``phi_free`` is what the barrier
+    cuts off: each arc continued below the barrier, A_k sin(t - t_k + arcsin(eps / A_k)),
+    from its impact until it would have come back up to phi_i (NaN elsewhere).  The
+    attributes give T_0 by eq. 4.21 and by integrating the first arc numerically (scipy
+    DOP853, event at the barrier), and the first impact's loss (1/2) v_-^2 (e^2 - 1) of
+    eqs. 4.24-4.26 (sign as in errata entry 12) per unit phi_A^2 omega_n^2."""
+    e = check_range("e", e, 0.0, 1.0, lo_open=True)
+    eps = check_range("eps", eps, -1.0, 1.0, lo_open=True, hi_open=True)
+    arcs = int(check_range("arcs", arcs, 1, 100))
+    n_per_arc = int(check_range("n_per_arc", n_per_arc, 8, 100000))
+    v = math.sqrt(1.0 - eps**2)
+    t0, taus, phis, dphis, impacts, speeds, starts = 0.0, [], [], [], [], [], []
+    for _ in range(arcs):
+        amp = math.hypot(eps, v)
+        shift = math.asin(eps / amp)
+        T = math.pi - 2.0 * shift
+        s = np.linspace(0.0, T, n_per_arc)
+        taus.append(t0 + s)
+        phis.append(amp * np.sin(s + shift))
+        dphis.append(amp * np.cos(s + shift))
+        starts.append((t0, T, amp, shift))
+        t0 += T
+        impacts.append(t0)
+        speeds.append(v)
+        v *= e
+    tau = np.concatenate(taus)
+    free = np.full(tau.shape, np.nan)
+    for start, T, amp, shift in starts:
+        s = tau - start
+        cut = (s >= T) & (s <= 2.0 * math.pi)
+        free[cut] = amp * np.sin(s[cut] + shift)
+    t_num, v_num, _ = _arc(1.0, eps, math.sqrt(1.0 - eps**2), 0.0, rtol)
+    imp = ("impact",)
+    return xr.Dataset(
+        {
+            "phi": (("tau",), np.concatenate(phis),
+                    var_attrs("1", "roll angle phi / phi_A (eq. 4.19)")),
+            "dphi": (("tau",), np.concatenate(dphis),
+                     var_attrs("1", "roll rate phi' / (omega_n phi_A) (eq. 4.20)")),
+            "phi_free": (("tau",), free, var_attrs(
+                "1", "each arc continued below the barrier (the motion the barrier cuts off)")),
+            "tau_impact": (imp, np.array(impacts), var_attrs("1", "omega_n t of each impact")),
+            "speed_impact": (imp, np.array(speeds),
+                             var_attrs("1", "impact speed |phi'_-| / (omega_n phi_A)")),
+        },
+        coords={"tau": ("tau", tau, var_attrs("1", "omega_n t"))},
+        attrs={"title": "undamped roll impacting a one-sided barrier (thesis Fig. 4.35, eq. 4.19)",
+               "eps": eps, "e": e, "arcs": arcs,
+               "arc_time_formula": math.pi - 2.0 * math.asin(eps),
+               "arc_time_numerical": t_num, "impact_speed_numerical": v_num,
+               "impact_loss_formula": 0.5 * (1.0 - eps**2) * (e**2 - 1.0)},
+    )

@@ -6,8 +6,9 @@ config key), :func:`targets` (the stage's final files), the keyword arguments of
 :func:`roll.eqdamp.study.compare_run` (:func:`run_args`),
 :func:`~roll.eqdamp.study.error_surface` (:func:`surface_args`) and
 :func:`~roll.eqdamp.study.sensitivity` (:func:`sensitivity_args`), the datasets of a
-figure (:func:`figure_inputs`), the arguments of its plotting call (:func:`figure_call`)
-and the run note of its caption (:func:`run_note`).
+figure (:func:`figure_inputs`), the arguments of Fig. 4.35's
+:func:`~roll.eqdamp.theory.impact_response` (:func:`impact_arc_args`), the arguments of
+its plotting call (:func:`figure_call`) and the run note of its caption (:func:`run_note`).
 
 No numba and no plotting imports: the workflow's code inputs of a rule are the modules
 its script imports, and naming a figure's arguments must not depend on the integrator.
@@ -34,6 +35,8 @@ __all__ = [
     "run_args",
     "surface_args",
     "sensitivity_args",
+    "impact_arc_args",
+    "impact_arc_figures",
     "figure_inputs",
     "figure_call",
     "run_note",
@@ -42,7 +45,7 @@ __all__ = [
 #: Named plot windows of a figure entry (:func:`window_periods`).
 WINDOW_NAMES = ("start", "end", "whole")
 #: Figure kinds of ``eqdamp.figures``; :data:`roll.plots.eqdamp.FIGURES` draws each.
-FIGURE_KINDS = ("overlay", "history", "energy", "surface", "contour")
+FIGURE_KINDS = ("overlay", "history", "energy", "surface", "contour", "impact_arc")
 _SURFACE_KINDS = ("surface", "contour")
 
 
@@ -117,6 +120,11 @@ def check_block(cfg: Mapping, physics: Mapping, numerics: Mapping) -> None:
             raise where(f"figures.{fig}.window_periods", ParameterError(
                 f"window_periods = {own} is out of range: allowed "
                 f"[1, periods - transient] = [1, {cfg['periods'] - cfg['transient']}]"))
+        if kind == "impact_arc":  # the ranges of eps, e, arcs: checked by the schema
+            if entry.get("eps") is None:
+                raise where(f"figures.{fig}.eps", ParameterError(
+                    "eps is required by kind impact_arc (allowed: -1 < eps < 1, phi_i / phi_A)"))
+            continue
         if kind in ("overlay", "history", "energy"):
             if entry.get("run") not in cfg["runs"]:
                 raise where(f"figures.{fig}.run", ParameterError(
@@ -152,6 +160,9 @@ def figure_call(entry: Mapping, datasets: Sequence, window_length: int,
     kind = entry["kind"]
     if kind not in FIGURE_KINDS:
         raise ParameterError(f"kind = {kind!r} is not one of {FIGURE_KINDS}", "kind")
+    if kind == "impact_arc":
+        (ds,) = datasets
+        return (ds,), {}
     if kind in _SURFACE_KINDS:
         if len(datasets) != len(range_names):
             raise ValueError(f"{len(datasets)} surface datasets for ranges {list(range_names)}")
@@ -216,9 +227,26 @@ def sensitivity_args(cfg: Mapping) -> dict:
                 n_values=s["n_per_period"], ic_z0=s["z0"], ic_dz0=s["dz0"])
 
 
-def figure_inputs(cfg: Mapping, fig: str) -> list[str]:
-    """The datasets of figure ``fig``: its run, or every e range's surface."""
+def impact_arc_args(cfg: Mapping, fig: str) -> dict:
+    """Keyword arguments of :func:`roll.eqdamp.theory.impact_response` for figure
+    ``fig`` (kind impact_arc, Fig. 4.35)."""
     entry = cfg["figures"][fig]
+    return {"eps": float(entry["eps"]), "e": float(entry.get("e", 1.0)),
+            "arcs": int(entry.get("arcs", 3))}
+
+
+def impact_arc_figures(cfg: Mapping | None) -> list[str]:
+    """The figures of kind impact_arc (each has its dataset
+    ``results/eqdamp/impact_arc_<fig>.nc``)."""
+    return [f for f, e in ((cfg or {}).get("figures") or {}).items() if e["kind"] == "impact_arc"]
+
+
+def figure_inputs(cfg: Mapping, fig: str) -> list[str]:
+    """The datasets of figure ``fig``: its run, every e range's surface, or (kind
+    impact_arc) its arcs of eq. 4.19."""
+    entry = cfg["figures"][fig]
+    if entry["kind"] == "impact_arc":
+        return [f"results/eqdamp/impact_arc_{fig}.nc"]
     if entry["kind"] in _SURFACE_KINDS:
         return [f"results/eqdamp/surface_{r}.nc" for r in cfg["surfaces"]["e_ranges"]]
     return [f"results/eqdamp/runs/{entry['run']}.nc"]
@@ -230,6 +258,11 @@ def run_note(cfg: Mapping, fig: str, numerics: Mapping) -> str:
     steps_per_period = numerics["steps_per_period"]
     entry = cfg["figures"][fig]
     n = cfg["n_per_period"]
+    if entry["kind"] == "impact_arc":
+        args = impact_arc_args(cfg, fig)
+        return (f"*Computed:* eq. 4.19 arc after arc (ε = φ\\ :sub:`i`/φ\\ :sub:`A` = "
+                f"{args['eps']:g}, e = {args['e']:g}, {args['arcs']} arcs), no damping; "
+                "the first arc's duration also by integrating it numerically (scipy DOP853).")
     if entry["kind"] in _SURFACE_KINDS:
         s = cfg["surfaces"]
         return (f"*Run:* {s['periods']} forcing periods per grid point, steady state after "
@@ -243,8 +276,9 @@ def run_note(cfg: Mapping, fig: str, numerics: Mapping) -> str:
 
 def dataset_expectation(config: Mapping, path: str) -> dict:
     """What a consumer expects of the eqdamp-stage dataset ``path`` (a compare run
-    ``results/eqdamp/runs/<run>.nc``, a surface ``results/eqdamp/surface_<range>.nc`` or
-    ``results/eqdamp/sensitivity.nc``): the :func:`roll.checks.expectation` of the run
+    ``results/eqdamp/runs/<run>.nc``, a surface ``results/eqdamp/surface_<range>.nc``,
+    ``results/eqdamp/sensitivity.nc`` or Fig. 4.35's ``impact_arc_<fig>.nc``, whose
+    hash is its own arguments only): the :func:`roll.checks.expectation` of the run
     arguments its producing rule hashes (:func:`~roll.pipeline.common.hashed_inputs`
     of its study arguments; the attributes are the study's own)."""
     from pathlib import Path  # noqa: PLC0415
@@ -256,6 +290,12 @@ def dataset_expectation(config: Mapping, path: str) -> dict:
 
     cfg, physics, num = config["eqdamp"], config["physics"], config["numerics"]
     stem = Path(path).stem
+    if stem.startswith("impact_arc_"):
+        fig = stem[len("impact_arc_"):]
+        if fig not in impact_arc_figures(cfg):
+            raise ParameterError(f"{path}: no figure {fig!r} of kind impact_arc in eqdamp.figures",
+                                 "figures")
+        return expectation("eqdamp_impact_arc", impact_arc_args(cfg, fig))
     if str(path).startswith("results/eqdamp/runs/"):
         if stem not in cfg["runs"]:
             raise ParameterError(f"{path}: no run {stem!r} in eqdamp.runs", "runs")

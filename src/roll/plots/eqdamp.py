@@ -8,11 +8,15 @@
   per time window, with the energy errors written on each panel.
 * :func:`surface_figure` - Figs. 4.47-4.50: the error over (e, nu) as colour maps
   with a colour bar (the thesis draws 3-D surfaces, whose values cannot be read).
+* :func:`impact_arc_figure` - Fig. 4.35: the undamped roll impacting the barrier
+  (eq. 4.19), (a) phi / phi_A with the motion without the barrier and the period of
+  eq. 4.21, (b) the rate, reversed at every impact.
 * :func:`contour_figure` - Figs. 4.51-4.54: contour maps, black (0 %) to white
   (100 %) as in the thesis; capsized cells hatched in blue, not white.
 
 Inputs are datasets of :func:`roll.eqdamp.study.compare_run` and
-:func:`roll.eqdamp.study.error_surface`; these functions only draw.  :data:`FIGURES`
+:func:`roll.eqdamp.study.error_surface` (Fig. 4.35: of
+:func:`roll.eqdamp.theory.impact_response`); these functions only draw.  :data:`FIGURES`
 maps each figure kind of the config to its function.
 """
 from __future__ import annotations
@@ -27,7 +31,8 @@ from matplotlib.patches import Patch
 
 from roll.plots import style
 
-__all__ = ["overlay_figure", "history_figure", "surface_figure", "contour_figure", "percent_text",
+__all__ = ["overlay_figure", "history_figure", "surface_figure", "contour_figure",
+           "impact_arc_figure", "percent_text",
            "impact_statement", "SERIES_STYLE", "series_label", "FIGURES"]
 
 #: Legend text of each series of a comparison dataset.
@@ -354,6 +359,53 @@ def contour_figure(surfaces: Mapping[str, xr.Dataset], qi: float, out, thesis_fi
     return style.save(fig, out, thesis_figure, caption)
 
 
+def impact_arc_figure(ds: xr.Dataset, out, thesis_figure: str, caption: str):
+    """Fig. 4.35: (a) phi / phi_A against omega_n t, arc after arc, with the barrier
+    phi_i = eps phi_A, the motion it cuts off (dotted) and the arc duration T
+    of eq. 4.21; (b) phi' / (omega_n phi_A), reversed at each impact (dots)."""
+    eps, tau = float(ds.attrs["eps"]), np.asarray(ds["tau"].values)
+    hits = np.asarray(ds["tau_impact"].values)
+    fig, (ax, bx) = style.panel_grid(2, ncols=1, panel_aspect=0.3)
+    ax.plot(tau, ds["phi_free"].values, color=style.REFERENCE_COLOUR, linestyle=":",
+            linewidth=0.9, label="cut off by the barrier")
+    ax.plot(tau, ds["phi"].values, color=style.OKABE_ITO[0], linewidth=1.3,
+            label=r"with barrier, eq. 4.19")
+    ax.plot(hits, np.full(hits.shape, eps), "o", color=style.CYCLE[1], markersize=4,
+            label="impact", zorder=5)
+    ax.axhspan(-1.25, eps, color="0.85", zorder=0, linewidth=0)
+    ax.axhline(eps, color="0.3", linewidth=1.0, zorder=1)
+    ax.axhline(1.0, color=style.REFERENCE_COLOUR, linestyle="--", linewidth=0.6, zorder=0)
+    ax.text(0.02 * tau[-1], eps - 0.12, r"barrier $\phi_i = %g\,\phi_A$" % eps,
+            ha="left", va="top", fontsize=7)
+    ax.text(hits[0] / 2, 1.04, r"$\phi_A$", ha="center", va="bottom", fontsize=8)
+    if hits.size > 1:  # the duration of the second arc, eq. 4.21
+        y = eps + 0.12
+        ax.annotate("", xy=(hits[1], y), xytext=(hits[0], y),
+                    arrowprops={"arrowstyle": "<->", "linewidth": 0.7, "color": "0.2"})
+        ax.text(hits[0] + 0.5 * (hits[1] - hits[0]), y + 0.04,
+                r"$T$ (eq. 4.21)", ha="center",
+                va="bottom", fontsize=7)
+    ax.set_ylim(-1.25, 1.3)
+    ax.set_ylabel(r"$\phi/\phi_A$ (1)")
+    e = float(ds.attrs["e"])
+    bx.plot(tau, ds["dphi"].values, color=style.OKABE_ITO[0], linewidth=1.3)
+    for t, v in zip(hits, np.asarray(ds["speed_impact"].values)):
+        bx.plot([t, t], [-v, e * v], color=style.CYCLE[1], linewidth=0.8, linestyle="--")
+        bx.plot([t], [-v], "o", color=style.CYCLE[1], markersize=4, zorder=5)
+    bx.axhline(0.0, color=style.REFERENCE_COLOUR, linewidth=0.5, zorder=0)
+    bx.set_ylim(-1.25, 1.25)
+    bx.set_ylabel(r"$\dot\phi/(\omega_n\phi_A)$ (1)")
+    for i, axis in enumerate((ax, bx)):
+        axis.set_xlim(0.0, tau[-1] + 0.25)
+        axis.set_xlabel(r"$\omega_n t$ (1)")
+        style.panel_label(axis, i)
+    fig.legend(*ax.get_legend_handles_labels(), loc="outside upper center", ncols=3)
+    bx.set_title(rf"$e = {e:g}$, impact: $\dot\phi_+ = -e\,\dot\phi_-$; first arc: "
+                 rf"$\omega_n T$ = {float(ds.attrs['arc_time_formula']):.4f} (eq. 4.21), "
+                 rf"{float(ds.attrs['arc_time_numerical']):.4f} (integrated)", fontsize=7.5)
+    return style.save(fig, out, thesis_figure, caption)
+
+
 #: The function drawing each figure kind of ``eqdamp.figures`` (the registry that
 #: :func:`roll.pipeline.eqdamp.figure_call` prepares the arguments for).
 FIGURES = {
@@ -362,4 +414,5 @@ FIGURES = {
     "energy": history_figure,
     "surface": surface_figure,
     "contour": contour_figure,
+    "impact_arc": impact_arc_figure,
 }
