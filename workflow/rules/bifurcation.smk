@@ -18,7 +18,6 @@ from roll.pipeline import bifurcation as BIFP  # noqa: E402
 BIF = config.get("bifurcation")
 DIAGRAMS = BIF["diagrams"] if BIF else {}
 check_config(BIFP.check, config)
-check_captions("bifurcation.diagrams", DIAGRAMS)
 BIFURCATION_TARGETS = BIFP.targets(config)
 
 

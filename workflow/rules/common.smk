@@ -3,8 +3,7 @@ check, the helpers every stage uses, and the code-version inputs of every rule.
 
 Included first by the Snakefile; it defines no rules.  Each stage file
 (workflow/rules/<stage>.smk) then checks its own config section with
-check_config(), its captions with check_captions(), and lists its targets for
-collect.smk.
+check_config() and lists its targets for collect.smk.
 """
 import ast
 import functools
@@ -50,23 +49,13 @@ def check_config(check, *args):
 CAPTION_DIR = REPO / "workflow" / "report"
 
 
-def check_captions(section, names):
-    """The one caption check: every figure ``names`` of config ``section`` (e.g.
-    "figures", "bifurcation.diagrams") has its caption file workflow/report/<name>.rst."""
-    missing = [n for n in names if not (CAPTION_DIR / f"{n}.rst").is_file()]
-    if missing and THESIS:  # a study's figures without a caption file get a default one
-        raise WorkflowError(
-            "Invalid config: no caption file for "
-            + ", ".join(f"{section}.{n} (workflow/report/{n}.rst)" for n in missing))
-
-
 def caption_text(name, note=""):
     """The caption file of figure ``name`` and, after a blank line, ``note`` (the
     parameters of its run, from the config)."""
     path = CAPTION_DIR / f"{name}.rst"
     if path.is_file():
         text = path.read_text(encoding="utf-8").strip()
-    else:  # a study's figure (check_captions let it pass): made from its config entry
+    else:  # a study's figure (the caption check let it pass): made from its config entry
         text = CFG.default_caption(config, name)
     return f"{text}\n\n{note}" if note else text
 
@@ -97,7 +86,9 @@ check_config(CFG.label_figures, config)
 check_config(C.check_globals, config["physics"], config["numerics"])
 
 FIGURES = config["figures"]
-check_captions("figures", FIGURES)
+# The one caption check (roll.pipeline.config.check_captions, also roll check-config's):
+# every figure of every section has its caption file in the thesis study.
+check_config(CFG.check_captions, config, REPO)
 
 
 # --------------------------------------------------------------------------- #

@@ -33,7 +33,7 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 from roll.params import ParameterError
-from roll.pipeline import basins, bifurcation, eqdamp, experiment, responses
+from roll.pipeline import basins, bifurcation, eqdamp, experiment, integrity, responses
 from roll.pipeline.common import (THESIS_STUDY, check_config_files, check_globals, is_thesis,
                                   study_of, validate_config)
 
@@ -80,11 +80,12 @@ def load(path) -> dict:
 
 def figure_entries(config: Mapping):
     """(config section, figure id, entry) of every figure of the config: ``figures``,
-    ``bifurcation.diagrams``, ``eqdamp.figures`` and ``experiment.figures``."""
+    ``bifurcation.diagrams``, ``eqdamp.figures``, ``experiment.figures`` and
+    ``integrity.figures``."""
     out = [("figures", f, e) for f, e in (config.get("figures") or {}).items()]
     out += [("bifurcation.diagrams", f, e)
             for f, e in ((config.get("bifurcation") or {}).get("diagrams") or {}).items()]
-    for section in ("eqdamp", "experiment"):
+    for section in ("eqdamp", "experiment", "integrity"):
         out += [(f"{section}.figures", f, e)
                 for f, e in ((config.get(section) or {}).get("figures") or {}).items()]
     return out
@@ -192,12 +193,25 @@ def check_workflow_config(files: Sequence, workflow_dir=".") -> dict:
     validate_config(config, root / SCHEMA)
     label_figures(config)
     check_globals(config["physics"], config["numerics"])
-    for stage in (responses, bifurcation, eqdamp, experiment):
+    for stage in (responses, bifurcation, eqdamp, experiment, integrity):
         stage.check(config)
     basins.plan(config)
-    missing = [f"{section}.{name} (workflow/report/{name}.rst)"
-               for section, name in caption_figures(config)
-               if not (root / CAPTIONS / f"{name}.rst").is_file()]
-    if missing and is_thesis(config):  # a study's figures get a default caption
-        raise ParameterError("no caption file for " + ", ".join(missing), missing[0])
+    check_captions(config, root)
     return config
+
+
+def missing_captions(config: Mapping, root) -> list[str]:
+    """``"<section>.<id> (workflow/report/<id>.rst)"`` for every figure of the config
+    whose caption file is missing under the repository ``root``."""
+    return [f"{section}.{name} (workflow/report/{name}.rst)"
+            for section, name in caption_figures(config)
+            if not (Path(root) / CAPTIONS / f"{name}.rst").is_file()]
+
+
+def check_captions(config: Mapping, root) -> None:
+    """The one caption check (the workflow's and ``roll check-config``'s): in the
+    thesis study every figure has its caption file (ParameterError naming the
+    first missing); a study's figures without one get :func:`default_caption`."""
+    missing = missing_captions(config, root)
+    if missing and is_thesis(config):
+        raise ParameterError("no caption file for " + ", ".join(missing), missing[0])
