@@ -31,6 +31,7 @@ include: "workflow/rules/basins.smk"
 include: "workflow/rules/bifurcation.smk"
 include: "workflow/rules/eqdamp.smk"
 include: "workflow/rules/experiment.smk"
+include: "workflow/rules/integrity.smk"
 include: "workflow/rules/report.smk"
 include: "workflow/rules/collect.smk"
 
@@ -48,5 +49,6 @@ rule all:
         BIFURCATION_TARGETS,
         EQDAMP_TARGETS,
         EXPERIMENT_TARGETS,
+        INTEGRITY_TARGETS,
         REPORT_TARGETS,
     default_target: True

@@ -51,6 +51,7 @@ claims:
   compute:
     function: full_erosion
     dataset: results/sf/elastic_nu0.88_e1.nc
+    integrity: results/integrity/elastic_nu0.88_e1.nc
   tolerance: 0.004
   tolerance_reason: half the a-step 0.004 of the thesis plus half of ours
   evidence: S_f is computed on the thesis's a-step 0.004 after the configured number of periods; the thesis
@@ -77,6 +78,7 @@ claims:
   compute:
     function: full_erosion
     dataset: results/sf/elastic_nu0.94_e1.nc
+    integrity: results/integrity/elastic_nu0.94_e1.nc
   tolerance: 0.004
   tolerance_reason: half the a-step 0.004 of the thesis plus half of ours
   evidence: S_f is computed on the thesis's a-step 0.004 after the configured number of periods; the thesis
@@ -103,6 +105,7 @@ claims:
   compute:
     function: full_erosion
     dataset: results/sf/elastic_nu1.2_e1.nc
+    integrity: results/integrity/elastic_nu1.2_e1.nc
   tolerance: 0.004
   tolerance_reason: half the a-step 0.004 of the thesis plus half of ours
   evidence: S_f is computed on the thesis's a-step 0.004 after the configured number of periods; the thesis
@@ -129,6 +132,7 @@ claims:
   compute:
     function: full_erosion
     dataset: results/sf/model1_nu0.88_e0.8.nc
+    integrity: results/integrity/model1_nu0.88_e0.8.nc
   tolerance: 0.004
   tolerance_reason: half the a-step 0.004 of the thesis plus half of ours
   evidence: S_f is computed on the thesis's a-step 0.004 after the configured number of periods; the thesis
@@ -155,6 +159,7 @@ claims:
   compute:
     function: full_erosion
     dataset: results/sf/model1_nu0.94_e0.8.nc
+    integrity: results/integrity/model1_nu0.94_e0.8.nc
   tolerance: 0.004
   tolerance_reason: half the a-step 0.004 of the thesis plus half of ours
   evidence: S_f is computed on the thesis's a-step 0.004 after the configured number of periods; the thesis
@@ -181,6 +186,7 @@ claims:
   compute:
     function: full_erosion
     dataset: results/sf/model1_nu1.2_e0.8.nc
+    integrity: results/integrity/model1_nu1.2_e0.8.nc
   tolerance: 0.004
   tolerance_reason: half the a-step 0.004 of the thesis plus half of ours
   evidence: S_f is computed on the thesis's a-step 0.004 after the configured number of periods; the thesis
@@ -207,6 +213,7 @@ claims:
   compute:
     function: full_erosion
     dataset: results/sf/model2_nu0.88_e0.8.nc
+    integrity: results/integrity/model2_nu0.88_e0.8.nc
   tolerance: 0.004
   tolerance_reason: half the a-step 0.004 of the thesis plus half of ours
   evidence: S_f is computed on the thesis's a-step 0.004 after the configured number of periods; the thesis
@@ -234,6 +241,7 @@ claims:
   compute:
     function: full_erosion
     dataset: results/sf/model2_nu0.94_e0.8.nc
+    integrity: results/integrity/model2_nu0.94_e0.8.nc
   tolerance: 0.004
   tolerance_reason: half the a-step 0.004 of the thesis plus half of ours
   evidence: S_f is computed on the thesis's a-step 0.004 after the configured number of periods; the thesis
@@ -260,6 +268,7 @@ claims:
   compute:
     function: full_erosion
     dataset: results/sf/model2_nu1.2_e0.8.nc
+    integrity: results/integrity/model2_nu1.2_e0.8.nc
   tolerance: 0.004
   tolerance_reason: half the a-step 0.004 of the thesis plus half of ours
   evidence: S_f is computed on the thesis's a-step 0.004 after the configured number of periods; the thesis
@@ -275,6 +284,7 @@ claims:
   compute:
     function: full_erosion
     dataset: results/sf/model2_nu0.88_e0.8.nc
+    integrity: results/integrity/model2_nu0.88_e0.8.nc
   tolerance: 0.004
   tolerance_reason: half the a-step of the thesis plus half of ours
   errata: '18'
@@ -286,6 +296,7 @@ claims:
   compute:
     function: full_erosion
     dataset: results/sf/model2_nu1.2_e0.8.nc
+    integrity: results/integrity/model2_nu1.2_e0.8.nc
   tolerance: 0.004
   tolerance_reason: half the a-step of the thesis plus half of ours
   errata: '18'
@@ -644,7 +655,8 @@ claims:
   tolerance_reason: the thesis reads the value off a measured record (whole degrees)
   evidence: 'with the excitation calibrated to the free-response span the predicted motion with the barrier
     capsizes or grows: the barrier raises the effective natural frequency of this softening oscillator
-    towards the wave frequency'
+    towards the wave frequency. The stopwatch reading omega_n = 4.83 rad/s (Sec. 5.2.2, errata 24) with
+    the printed C3, C5 stays bounded: 52.6 deg, 6.6 deg above the thesis (column max_pos_deg_stopwatch_wn)'
   errata: '32'
 - id: exp_max_roll_10deg
   section: '5.4'
@@ -664,7 +676,8 @@ claims:
   tolerance_reason: the thesis reads the value off a measured record (whole degrees)
   evidence: 'with the excitation calibrated to the free-response span the predicted motion with the barrier
     capsizes or grows: the barrier raises the effective natural frequency of this softening oscillator
-    towards the wave frequency'
+    towards the wave frequency. The stopwatch reading omega_n = 4.83 rad/s (Sec. 5.2.2, errata 24) with
+    the printed C3, C5 stays bounded: 29.1 deg, 7.1 deg above the thesis (column max_pos_deg_stopwatch_wn)'
   errata: '32'
 - id: regime_00_fig3_5a
   section: 3.4.1.1
@@ -2076,6 +2089,60 @@ claims:
       a: 0.12
   tolerance: 0
   tolerance_reason: 'an ordering of the panels'' S_f: strictly decreasing (the eroded area increases)'
+- id: ch3_compact_erosion_grows_nu0.88
+  section: 3.4.1.1
+  figure: 3.9(b)-(f)
+  words: 'nu = 0.88: by increasing the excitation amplitude, the eroded area representing the rollover motion
+    increases (Figures 3.9(c)-(f), a = 0.096 to 0.12), read as the compact safe area'
+  thesis_value: true
+  compute:
+    function: integrity_decreasing
+    dataset: results/integrity/elastic_nu0.88_e1.nc
+    variable: iim
+    a_from: 0.096
+    a_to: 0.12
+  tolerance: 0
+  tolerance_reason: an ordering over the integrity stage's amplitudes in the panels' range (IIM at the first
+    opening radius never rises)
+  evidence: IIM (Soliman & Thompson 1989) is the area of the safe basin's compact part, the fractal fingers
+    removed by a morphological opening (results/figures/integrity_profile_nu0.88.png); it tests the statement
+    without the fingers that S_f counts.
+- id: ch3_compact_erosion_grows_nu0.94
+  section: 3.4.1.2
+  figure: 3.15(b)-(f)
+  words: 'nu = 0.94: by increasing the excitation amplitude, the eroded area representing the rollover motion
+    increases (Figures 3.15(c)-(f), a = 0.072 to 0.104), read as the compact safe area'
+  thesis_value: true
+  compute:
+    function: integrity_decreasing
+    dataset: results/integrity/elastic_nu0.94_e1.nc
+    variable: iim
+    a_from: 0.072
+    a_to: 0.104
+  tolerance: 0
+  tolerance_reason: an ordering over the integrity stage's amplitudes in the panels' range (IIM at the first
+    opening radius never rises)
+  evidence: IIM (Soliman & Thompson 1989) is the area of the safe basin's compact part, the fractal fingers
+    removed by a morphological opening (results/figures/integrity_profile_nu0.94.png); it tests the statement
+    without the fingers that S_f counts.
+- id: ch3_compact_erosion_grows_nu1.2
+  section: 3.4.1.3
+  figure: 3.21(b)-(f)
+  words: 'nu = 1.2: by increasing the excitation amplitude, the eroded area representing the rollover motion
+    increases (Figures 3.21(c)-(f), a = 0.056 to 0.12), read as the compact safe area'
+  thesis_value: true
+  compute:
+    function: integrity_decreasing
+    dataset: results/integrity/elastic_nu1.2_e1.nc
+    variable: iim
+    a_from: 0.056
+    a_to: 0.12
+  tolerance: 0
+  tolerance_reason: an ordering over the integrity stage's amplitudes in the panels' range (IIM at the first
+    opening radius never rises)
+  evidence: IIM (Soliman & Thompson 1989) is the area of the safe basin's compact part, the fractal fingers
+    removed by a morphological opening (results/figures/integrity_profile_nu1.2.png); it tests the statement
+    without the fingers that S_f counts.
 - id: ch3_eroded_nu0.92_a0.08
   section: 3.4.2
   figure: 3.24(b)
@@ -2435,7 +2502,8 @@ claims:
   tolerance_reason: 'impacts counted over a whole number of steady forcing periods: one per period is exactly
     1'
   evidence: with the excitation calibrated to the free-response span the predicted motion with the barrier
-    capsizes or grows (errata 32); results/tables/experiment_sensitivity.csv has the weaker waves
+    capsizes or grows (errata 32); results/tables/experiment_sensitivity.csv has the weaker waves. The
+    stopwatch reading omega_n = 4.83 rad/s (Sec. 5.2.2, errata 24) with the printed C3, C5 holds it, one impact per period at every barrier (column impacts_per_period_stopwatch_wn)
   errata: '32'
 - id: ch5_max40_above_barrier
   section: '5.4'
@@ -2456,7 +2524,8 @@ claims:
   tolerance: 0
   tolerance_reason: an inequality
   evidence: with the excitation calibrated to the free-response span the predicted motion with the barrier
-    capsizes or grows (errata 32); results/tables/experiment_sensitivity.csv has the weaker waves
+    capsizes or grows (errata 32); results/tables/experiment_sensitivity.csv has the weaker waves. The
+    stopwatch reading omega_n = 4.83 rad/s (Sec. 5.2.2, errata 24) with the printed C3, C5 holds it, 52.6 deg at -40 deg (column max_pos_deg_stopwatch_wn)
   errata: '32'
 - id: ch5_max40_below_free
   section: '5.4'
@@ -2478,7 +2547,8 @@ claims:
   tolerance: 0
   tolerance_reason: an inequality
   evidence: with the excitation calibrated to the free-response span the predicted motion with the barrier
-    capsizes or grows (errata 32); results/tables/experiment_sensitivity.csv has the weaker waves
+    capsizes or grows (errata 32); results/tables/experiment_sensitivity.csv has the weaker waves. The
+    stopwatch reading omega_n = 4.83 rad/s (Sec. 5.2.2, errata 24) with the printed C3, C5 holds it, 52.6 deg at -40 deg against 56.0 deg free (column max_pos_deg_stopwatch_wn)
   errata: '32'
 - id: ch5_reduction_grows_N2.4
   section: '5.4'
@@ -2503,7 +2573,8 @@ claims:
   tolerance: 0
   tolerance_reason: 'an ordering: strictly increasing'
   evidence: with the excitation calibrated to the free-response span the predicted motion with the barrier
-    capsizes or grows (errata 32); results/tables/experiment_sensitivity.csv has the weaker waves
+    capsizes or grows (errata 32); results/tables/experiment_sensitivity.csv has the weaker waves. The
+    stopwatch reading omega_n = 4.83 rad/s (Sec. 5.2.2, errata 24) with the printed C3, C5 holds it, 6.1, 29.3, 43.4, 48.1 % (column reduction_pct_stopwatch_wn)
   errata: '32'
 - id: ch5_reduction_grows_N2.8
   section: '5.4'

@@ -70,6 +70,23 @@ def test_chart(tmp_path):
     np.testing.assert_array_equal(ds.stability_fraction.values[:, 0], [1.0, 1.0])
 
 
+def test_integrity_and_basin_attractors(tmp_path, capsys):
+    out = tmp_path / "integrity.nc"
+    assert main(["integrity", "--n", "9", "--periods", "10", "--settle", "10", "--min", "0",
+                 "--max", "0.1", "--step", "0.05", "--threads", "1", "--out", str(out),
+                 "--quiet"]) == 0
+    ds = read_netcdf(out)
+    np.testing.assert_allclose(ds.a.values, [0.0, 0.05, 0.1], atol=1e-12)
+    assert ds.attractor.shape == (3, 9, 9) and ds.iim.shape == (3, 2)
+    assert float(ds.gim[0]) == 1.0 and float(ds.iim[0, 0]) == 1.0  # unforced: nothing capsizes
+    assert "GIM from 1.000" in capsys.readouterr().out
+    out2 = tmp_path / "basin.nc"
+    assert main(["basin", "--a", "0.0", "--zeta", "0.1", "--n", "9", "--periods", "10", "--settle", "30",
+                 "--attractors", "--threads", "1", "--out", str(out2), "--quiet"]) == 0
+    line = capsys.readouterr().out
+    assert "S_f = 1.0000" in line and "#1 period-1 (0 impacts/period) 1.000" in line, line
+
+
 def test_bifurcation(tmp_path):
     out = tmp_path / "bif.nc"
     assert main(["bifurcation", "--min", "0.05", "--max", "0.1", "--step", "0.05", "--n-ic", "2",
@@ -131,7 +148,14 @@ SF = ["sf", "--n", "5", "--periods", "3"]
 CH = ["chart", "--n", "5", "--periods", "3"]
 BIF = ["bifurcation", "--n-ic", "2"]
 CLS = ["classify", "--a", "0.1"]
+INT = ["integrity", "--n", "5", "--periods", "3", "--settle", "2", "--min", "0", "--max", "0.1",
+       "--step", "0.05"]
 BAD = [
+    (INT + ["--settle", "-1"], "--settle"), (INT + ["--radii", "0"], "--radii"),
+    (INT + ["--radii", "1.5"], "--radii"), (INT + ["--over", "nu", "--min", "0.8", "--max", "0.9"], "--a"),
+    (INT + ["--over", "nu", "--a", "0.1", "--min", "0"], "--min"), (INT + ["--n", "4"], "--n"),
+    (INT + ["--step", "0"], "--step"), (INT + ["--max", "-0.1"], "--max"),
+    (BAS + ["--attractors", "--settle", "-5"], "--settle"),
     (SIM + ["--e", "1.5"], "--e"), (SIM + ["--qi", "0.2"], "--qi"), (SIM + ["--nu", "-1"], "--nu"),
     (SIM + ["--nu", "abc"], "--nu"), (SIM + ["--nu", "nan"], "--nu"), (SIM + ["--a", "11"], "--a"),
     (SIM + ["--q0", "-0.9"], "--q0"), (SIM + ["--dq0", "11"], "--dq0"),
@@ -235,7 +259,7 @@ def test_plot_bad_out(tmp_path, capsys, monkeypatch, out):
 
 
 def test_help_lists_ranges_and_defaults():
-    for cmd in ("simulate", "basin", "sf", "chart", "bifurcation", "classify", "plot"):
+    for cmd in ("simulate", "basin", "sf", "chart", "bifurcation", "classify", "plot", "integrity"):
         r = subprocess.run([sys.executable, "-m", "roll", cmd, "--help"], capture_output=True,
                            text=True, check=True, env={**os.environ, "COLUMNS": "200"})
         assert "--quiet" in r.stdout

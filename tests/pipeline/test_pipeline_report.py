@@ -40,11 +40,18 @@ def test_every_thesis_figure_has_a_section_and_its_chapter():
     config = thesis_config()
     names = [name for _, name, _ in figure_entries(config)]
     assert len(names) > 80
+    beyond = [n for s, n, _ in figure_entries(config) if s == "integrity.figures"]
+    assert len(beyond) == 12
     for name in names:
         sub = RP.figure_subcategory(config, name)
         chapter = RP.figure_category(config, name)
+        if name in beyond:  # labels "I.<k>": the figures beyond the thesis (issue 18)
+            assert (chapter, sub) == RP.BEYOND, name
+            continue
         assert not sub.startswith("Chapter") and chapter == f"Chapter {sub[0]}", (name, sub)
     assert RP.figure_labels(config, "fig3_05") == {"figure": "fig3_05 (Fig. 3.5)"}
+    assert RP.figure_labels(config, "integrity_run_length") == {
+        "figure": "integrity_run_length (Fig. I.11)"}
 
 
 def test_a_study_files_its_figures_under_its_name():

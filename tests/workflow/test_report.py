@@ -95,7 +95,10 @@ def test_smoke_report(report, smoke_run):
     tables = [Path(p).name for sub in categories["Tables"].values() for p in sub]
     assert sorted(tables) == sorted(f"{t}.html" for t in (
         "basin_thresholds", "panel_search", "regimes", "eqdamp_quoted_errors",
-        "experiment_identification", "experiment_predictions", "experiment_sensitivity"))
+        "experiment_identification", "experiment_predictions", "experiment_sensitivity",
+        "thesis_figures", "integrity"))
+    assert categories["Tables"]["Thesis figures of chapters 3-5"] == [
+        "results/tables/thesis_figures.html"]
     assert categories["Claims"] == {"Thesis chapters 3-5": ["results/report/claims.html"]}
     summary = (smoke_run / "results" / "report" / "claims_summary.rst").read_text()
     counts = claim_counts(smoke_run)

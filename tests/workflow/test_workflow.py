@@ -64,7 +64,7 @@ def test_dry_run(repo, configfile):
     assert stats["unperturbed_potential"] == sum(f["kind"] == "potential" for f in figures)
     assert stats["unperturbed_orbits"] == sum(f["kind"] == "orbits" for f in figures)
     # One simulation per distinct panel (and series): Figs. 3.5-3.8 share their runs.
-    runs, searched, searches, n_panels = set(), set(), set(), 0
+    runs, settled, searched, searches, n_panels = set(), set(), set(), set(), 0
     for f in response:
         for p in f["panels"]:
             for s in f.get("series") or [{}]:
@@ -76,11 +76,14 @@ def test_dry_run(repo, configfile):
                     target = tuple(sorted(p["search"].items()))
                     searches.add(key + (target,))
                     searched.add(key + (target, f.get("periods")))
-                else:
+                elif f["kind"] == "overlay":  # recorded from the initial condition
                     runs.add(key + (p["z0"], p["dz0"], f.get("periods")))
+                else:  # classified, recorded from the classifier's settling time
+                    settled.add(key + (p["z0"], p["dz0"], f.get("periods")))
     assert stats["simulate"] == len(runs)
+    assert stats["simulate_settled"] == len(settled)
     assert stats["panel_search"] == len(searches) == stats["simulate_searched"] == len(searched)
-    assert len(runs) + len(searched) < n_panels
+    assert len(runs) + len(settled) + len(searched) < n_panels
     # A sweep in one chunk is one job; in k chunks, k jobs and a gather (config basins.*.chunks).
     # The lane kernel is compiled by one job before the sweeps (rule numba_kernels).
     basins = config["basins"]
@@ -200,14 +203,46 @@ def test_smoke_run_produces_every_figure(smoke_run):
     # the smoke settings reached the runs: 64 steps per period, the smoke record lengths
     assert sims and all("_N64_" in s.name for s in sims)
     smoke = yaml.safe_load((smoke_run / "config" / "smoke.yaml").read_text())["figures"]
-    lengths = {f"_P{f['periods']}_" for f in smoke.values() if "periods" in f}
+    # records from the initial condition (P) or after the classifier's settling time (R)
+    lengths = {f"_{x}{f['periods']}_" for f in smoke.values() if "periods" in f for x in "PR"}
     assert all(any(p in s.name for p in lengths) for s in sims)
     searched = [s for s in sims if "_S" in s.name]
     panels = {(f["nu"], p["a"], tuple(sorted(p["search"].items())))
               for f in merged_config("config/smoke.yaml")["figures"].values()
               for p in f.get("panels") or [] if isinstance(p, dict) and p.get("search")}
     assert len(searched) == len(panels) == 4  # Figs. 3.5(a), 3.5(d), 3.11, 3.17 in the smoke config
-    assert all("-n4-s0_P40_" in s.name for s in searched)
+    assert all("-n4-s0_R40_" in s.name for s in searched)
+
+
+def test_smoke_response_rows_show_what_was_classified(smoke_run):
+    """Every settled row of the smoke run (issue 15): its record starts at the
+    classifier's settling time, has the configured periods + 1 settled strobes, and
+    the PNG's caption names the regime classified for it."""
+    import xarray as xr
+    from PIL import Image
+
+    from roll.pipeline import responses as R
+
+    config = merged_config("config/smoke.yaml")
+    config.setdefault("responses", {})
+    plan = R.plan(config)
+    settled = {**plan.settled_cases, **plan.search_cases}
+    assert settled
+    for fig, names in plan.by_figure.items():
+        entry = config["figures"][fig]
+        with Image.open(smoke_run / "results" / "figures" / f"{fig}.png") as im:
+            caption = im.text["Description"]
+        for name in names:
+            if name not in settled:
+                continue
+            with xr.open_dataset(smoke_run / "results" / "sims" / f"{name}.nc") as ds:
+                a = ds.attrs
+                start = int(a["record_start_period"])
+                if a["regime"] != "rollover":
+                    assert start == int(a["settle_periods"]) > 0, name
+                    assert int(ds["period"].values[0]) == start, name
+                    assert int(ds["q_strobe"].count()) >= entry["periods"] + 1, name
+                assert f"{a['regime']}" in caption, (fig, name)
 
 
 def test_smoke_figures_pass_the_figure_check(smoke_run):
@@ -291,7 +326,10 @@ def test_editing_a_module_reruns_exactly_its_users(smoke_run, all_jobs, module, 
     with edited(smoke_run / "src" / "roll" / module):
         planned = plan(smoke_run)
     if must is None:
-        assert planned == all_jobs
+        expect = dict(all_jobs)
+        if expect.pop("figure_list", None):  # the table of thesis figures: config and registry only
+            expect["html_table"] -= 1  # ... and its HTML page
+        assert planned == expect
         return
     for rule in must:
         assert planned.get(rule) == all_jobs[rule], (module, rule, planned)

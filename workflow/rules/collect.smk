@@ -14,6 +14,7 @@ localrules:
     bifurcation,
     eqdamp,
     experiment,
+    integrity,
     replication,
 
 
@@ -57,6 +58,12 @@ rule experiment:
     """The chapter-5 experiment: figures and tables."""
     input:
         EXPERIMENT_TARGETS,
+
+
+rule integrity:
+    """Beyond the thesis: attractors, integrity profiles, continuation, their convergence."""
+    input:
+        INTEGRITY_TARGETS,
 
 
 rule replication:

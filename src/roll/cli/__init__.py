@@ -4,6 +4,7 @@
     roll basin        safe basin of one case and its S_f
     roll sf           S_f against the amplitude a
     roll chart        integrity chart S_f(nu, a)
+    roll integrity    attractors continued over a or nu, integrity measures (GIM, IIM, LIM)
     roll bifurcation  regimes along a sweep of a or nu
     roll classify     the regime of one initial condition, in words
     roll plot FILE    the standard figure of a dataset roll wrote
@@ -25,12 +26,12 @@ import re
 import sys
 import time
 
-from roll.cli import (basin, bifurcation, chart, check_config, classify, common, plot, sf,
-                      simulate)
+from roll.cli import (basin, bifurcation, chart, check_config, classify, common, integrity, plot,
+                      sf, simulate)
 
 #: subcommand -> its module (each has ``add_parser(sub)`` and ``run(args, ui)``)
 COMMANDS = {"simulate": simulate, "basin": basin, "sf": sf, "chart": chart,
-            "bifurcation": bifurcation, "classify": classify, "plot": plot,
+            "bifurcation": bifurcation, "classify": classify, "integrity": integrity, "plot": plot,
             "check-config": check_config}
 
 

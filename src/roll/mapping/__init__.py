@@ -13,7 +13,20 @@ One concept a module:
 * :mod:`~roll.mapping.bifurcation` - bifurcation sweeps: the regime of every sampled
   trajectory against a or nu;
 * :mod:`~roll.mapping.search` - the reproducible search for an initial condition
-  showing a named regime.
+  showing a named regime;
+* :mod:`~roll.mapping.integrity` - dynamical integrity measures of a safe basin
+  (GIM, IIM, LIM, IF, minimal fatal shock), integrity profiles, the Dover cliff;
+* :mod:`~roll.mapping.fractal` - fractal basin boundaries: the uncertainty exponent
+  and the basin entropy;
+* :mod:`~roll.mapping.attractor_basins` - every grid point labelled by the attractor
+  it reaches (periodic, chaotic by its Lyapunov exponent, capsize at infinity);
+* :mod:`~roll.mapping.continuation` - attractors followed over a or nu (seed, find,
+  match), with births, deaths and merges (sequential in the parameter);
+* :mod:`~roll.mapping.profiles` - one continuation with every integrity measure
+  per value, as one dataset (integrity profiles);
+* :mod:`~roll.mapping.integrity_study` - run-length and grid-resolution convergence
+  of the attractor labels and integrity measures;
+* :mod:`~roll.mapping.integrity_summary` - the summary table of the integrity stage.
 
 The contract of a mapper (for developers)
 -----------------------------------------

@@ -9,7 +9,10 @@ figure kind.  Every CSV table of ``results/tables/`` is shown as an HTML table
 (:func:`table_targets`: ``results/tables/<name>.html``, written by rule
 ``html_table`` with :func:`roll.replication.html.write_csv_html`) under "Tables" (a study's:
 under its name, subcategory "Tables"), with its caption file
-``workflow/report/<caption>.rst`` (:data:`TABLES`).
+``workflow/report/<caption>.rst`` (:data:`TABLES`).  The thesis study's table of
+every thesis figure of chapters 3-5 (:data:`FIGURE_TABLE`, rule ``figure_list``) is
+made from the config's figure entries (:func:`drawn_figures`) and the registry
+:data:`FIGURE_REGISTRY` of those not regenerated.
 """
 from __future__ import annotations
 
@@ -44,11 +47,22 @@ TABLES = {
     "basin_thresholds": ("basin_thresholds", "3.4.1, 4.2.2, 4.3.2 Erosion thresholds"),
     "panel_search": ("panel_search", "3.4.1 Regime searches of the response panels"),
     "regimes": ("regimes", "3.4.1, 4.2.2, 4.3.2 Regimes named in the text"),
+    "integrity": ("integrity_table", "Beyond the thesis: attractors and dynamical integrity"),
     "eqdamp_quoted_errors": ("eqdamp_table", "4.5.3 Equivalent viscous damping"),
     "experiment_identification": ("experiment_identification", "5.5 Experiment"),
     "experiment_predictions": ("experiment_predictions", "5.5 Experiment"),
     "experiment_sensitivity": ("experiment_sensitivity", "5.5 Experiment"),
+    "thesis_figures": ("thesis_figures", "Thesis figures of chapters 3-5"),
 }
+
+#: The registry of the thesis figures roll does not regenerate (relative to the repository).
+FIGURE_REGISTRY = "docs/figures_not_regenerated.yaml"
+#: The table of every thesis figure of chapters 3-5: drawn by which figure, or why not.
+FIGURE_TABLE = "results/tables/thesis_figures.csv"
+
+#: Report category and subcategory of the figures beyond the thesis (labels "I.<k>",
+#: the integrity stage).
+BEYOND = ("Beyond the thesis", "Attractors and dynamical integrity (issue 18)")
 
 #: Where rule html_table writes the HTML table of results/tables/<name>.csv.
 TABLE_HTML = "results/tables/{table}.html"
@@ -81,7 +95,8 @@ def figure_category(config: Mapping, name: str) -> str:
     a study's name."""
     if not is_thesis(config):
         return study_of(config)
-    return thesis_chapter(_entry(config, name)[1]["thesis"])
+    label = _entry(config, name)[1]["thesis"]
+    return BEYOND[0] if str(label).startswith("I.") else thesis_chapter(label)
 
 
 def figure_subcategory(config: Mapping, name: str) -> str:
@@ -89,6 +104,8 @@ def figure_subcategory(config: Mapping, name: str) -> str:
     (:func:`thesis_section`), or, in a study, its kind (``"basins"``)."""
     section, entry = _entry(config, name)
     if is_thesis(config):
+        if str(entry["thesis"]).startswith("I."):
+            return BEYOND[1]
         return thesis_section(entry["thesis"])
     return str(entry.get("kind") or section.split(".")[0]).replace("_", " ")
 
@@ -99,6 +116,26 @@ def figure_labels(config: Mapping, name: str) -> dict:
     figure: its id)."""
     thesis = _entry(config, name)[1].get("thesis", name)
     return {"figure": f"{name} (Fig. {thesis})" if is_thesis(config) else str(name)}
+
+
+def drawn_figures(config: Mapping, caption_dir) -> list[dict]:
+    """Every thesis figure entry of the config (not the figures beyond the thesis,
+    labelled "I.<k>") as the plain mapping that
+    :func:`roll.replication.figure_list.figure_rows` reads: ``figure`` (id),
+    ``thesis`` (number), ``section`` (config section), ``kind`` (a bifurcation
+    diagram: "bifurcation, <sweep> sweep") and ``caption`` (its caption file's text,
+    "" without one)."""
+    out = []
+    for section, name, entry in figure_entries(config):
+        if str(entry.get("thesis", "")).startswith("I."):
+            continue  # beyond the thesis (the integrity stage): not a thesis figure
+        path = Path(caption_dir) / f"{name}.rst"
+        kind = entry.get("kind") or (f"bifurcation, {entry['sweep']} sweep" if "sweep" in entry
+                                     else "figure")
+        out.append({"figure": str(name), "thesis": str(entry.get("thesis", name)),
+                    "section": section, "kind": str(kind),
+                    "caption": path.read_text(encoding="utf-8") if path.is_file() else ""})
+    return out
 
 
 def table_targets(targets: Sequence[str]) -> list[str]:

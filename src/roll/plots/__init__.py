@@ -2,7 +2,8 @@
 
 One module per stage of the workflow (:mod:`~roll.plots.unperturbed`,
 :mod:`~roll.plots.response`, :mod:`~roll.plots.basins`, :mod:`~roll.plots.bifurcation`,
-:mod:`~roll.plots.eqdamp`, :mod:`~roll.plots.experiment`).  Each module that draws
+:mod:`~roll.plots.eqdamp`, :mod:`~roll.plots.experiment`, :mod:`~roll.plots.integrity`
+with :mod:`~roll.plots.attractor_legend`, the one colour and name of each attractor).  Each module that draws
 several figure kinds of the config has a registry ``FIGURES``: kind -> the function
 object that draws it, called with the keyword arguments that the stage's
 :mod:`roll.pipeline` module builds (plus ``out`` and ``caption``).  The registries

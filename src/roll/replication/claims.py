@@ -52,7 +52,7 @@ def inputs_of(claims) -> list[str]:
     """Every file the claims read (datasets and tables), sorted."""
     out = set()
     for c in claims:
-        for key in ("dataset", "table"):
+        for key in ("dataset", "table", "integrity"):
             if key in c["compute"]:
                 out.add(c["compute"][key])
         out.update(p["dataset"] for p in c["compute"].get("points", []))
@@ -132,16 +132,32 @@ def _threshold(which):
         if which == "onset":
             return onset
         back = erosion_recovery(a, sf)
+        extra = _integrity_note(args, files, full)
         if np.isfinite(back):
             return full, (f"S_f is 0 first at a = {full:g} but rises again to "
                           f"{float(sf[a == back][0]):.3f} at a = {back:g} (max "
                           f"{float(sf[a > full].max()):.3f} above); the thesis's 'entire "
-                          f"region capsizes above' does not hold on this grid")
+                          f"region capsizes above' does not hold on this grid" + extra)
         if not np.isfinite(full):
-            return full, f"S_f stays above 0 up to a = {a[-1]:g} (min {float(sf.min()):.3f})"
-        return full
+            return full, (f"S_f stays above 0 up to a = {a[-1]:g} (min {float(sf.min()):.3f})"
+                          + extra)
+        return (full, extra.lstrip("; ")) if extra else full
 
     return f
+
+
+def _integrity_note(args, files, a_full) -> str:
+    """"; <the integrity stage's evidence>" for a full-erosion claim whose ``integrity``
+    dataset this configuration made (:func:`roll.mapping.integrity_summary.erosion_evidence`),
+    else ""."""
+    path = args.get("integrity")
+    if not path or path not in files or not Path(files[path]).is_file():
+        return ""
+    from roll.checks import read_input
+    from roll.mapping.integrity_summary import erosion_evidence
+
+    expect = getattr(files, "expect", {})
+    return "; " + erosion_evidence(read_input(files[path], expect.get(path)), a_full)
 
 
 def _sf_at(args, files, done):
@@ -276,6 +292,21 @@ def _sf_nonincreasing(args, files, done):
                    f"a = {a[i + 1]:g} ({up.size} rises on the grid)")
 
 
+def _integrity_decreasing(args, files, done):
+    """``variable`` (gim, or iim at the first opening radius) of the integrity
+    continuation ``dataset`` never rises over the computed amplitudes in
+    [``a_from``, ``a_to``] (the compact safe area shrinks: "the eroded area
+    increases", measured without the fractal fingers)."""
+    ds = _ds(args, files)
+    a = ds.a.values
+    y = ds[args["variable"]].values
+    y = y[:, 0] if y.ndim == 2 else y
+    sel = (a >= float(args["a_from"]) - 1e-12) & (a <= float(args["a_to"]) + 1e-12)
+    note = f"{args['variable'].upper()} at a = " + ", ".join(f"{x:g}: {v:.3f}"
+                                                          for x, v in zip(a[sel], y[sel]))
+    return bool(np.all(np.diff(y[sel]) <= 0)), note
+
+
 def _erosion_width(args, files, done):
     """Full-erosion minus onset amplitude of the sweep ``dataset`` (the amplitude
     range over which S_f falls from 1 to 0: the smaller, the steeper the curve)."""
@@ -402,6 +433,7 @@ COMPUTE = {
     "sf_sequence": _sf_sequence,
     "sf_nonincreasing": _sf_nonincreasing,
     "erosion_width": _erosion_width,
+    "integrity_decreasing": _integrity_decreasing,
     "band_edge": _band_edge,
     "band_widens": _band_widens,
     "unperturbed_orbit": _unperturbed_orbit,
