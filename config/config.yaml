@@ -36,6 +36,7 @@ basins:
   sf:               # S_f(a) curves, Figs. 3.23, 4.24, 4.27, 4.30
     n: 51
     periods: 100
+    periods_long: 400  # each S_f curve also after 400 periods (dashed): the run-length check
     a_min: 0.0
     a_max: 0.3
     a_step: 0.004
@@ -88,9 +89,8 @@ figures:
     model: elastic
     nu: 0.88
     e: 1.0
-    periods: 400
-    transient: 300
-    window: [370, 400]        # section shown, in forcing periods
+    periods: 400              # recorded after the classifier's settling time (responses)
+    window: [370, 400]        # section shown, in forcing periods of that record
     ncols: 2
     panels:
       - {a: 0.02,  search: {regime: period_one}}
@@ -137,7 +137,6 @@ figures:
     nu: 0.88
     e: 1.0
     periods: 400
-    transient: 300
     window: [370, 400]
     panels:
       - {a: 0.06, z0: 0.01, dz0: 0.01, label: "Elastic impact, e = 1"}
@@ -377,6 +376,11 @@ experiment:
     phi_capsize_deg: 82.0
     v_stick: 1.0e-6
     formulation: model2
+  # Readings of the thesis's numbers predicted beside `model` (each its own calibration,
+  # results/experiment/readings/<name>/; predictions table and Fig. 5.26): Sec. 5.2.2's
+  # stopwatch omega_n = 4.83 rad/s with the printed C3, C5 (errata 24, 32).
+  readings:
+    stopwatch_wn: {label: "Sec. 5.2.2 stopwatch", model: {omega_n: 4.83}}
   excitation:
     alpha0: 1.0
     g: 9.81
@@ -400,8 +404,8 @@ experiment:
     fig5_22: {kind: time_history, thesis: "5.22", motor_speed: 2.2, show_s: 20}
     fig5_23: {kind: fft, thesis: "5.23", motor_speed: 2.2, barriers: [-40.0, -30.0, -20.0]}
     fig5_24: {kind: phase, thesis: "5.24", motor_speed: 2.2, barriers: [-40.0, -30.0, -20.0]}
-    fig5_25: {kind: sticking, thesis: "5.25", motor_speed: 2.2, law: velocity, barrier_deg: -10.0, pad_s: 1.5}
-    fig5_26: {kind: reduction, thesis: "5.26", motor_speeds: [2.4, 2.8], laws: [constant, velocity]}
+    fig5_25: {kind: sticking, thesis: "5.25", motor_speed: 2.2, law: constant, barrier_deg: -10.0, pad_s: 1.5}
+    fig5_26: {kind: reduction, thesis: "5.26", motor_speeds: [2.4, 2.8], laws: [constant, velocity], readings: [identified, stopwatch_wn]}
     fig5_27: {kind: friction, thesis: "5.27"}
     fig5_28: {kind: free_decay, thesis: "5.28"}
     fig5_29: {kind: restitution, thesis: "5.29", motor_speeds: [2.4, 2.2]}
@@ -450,6 +454,8 @@ eqdamp:
     z0: [0.005, 0.01, 0.02, 0.05, 0.1, 0.2]
     dz0: [-0.05, -0.01, 0.0, 0.01, 0.02, 0.05]
   figures:
+    # Fig. 4.35: the undamped motion of eq. 4.19 against the barrier (closed form, no run)
+    fig4_35: {kind: impact_arc, thesis: "4.35", eps: -0.4, e: 1.0, arcs: 3}
     fig4_36: {kind: overlay, thesis: "4.36", run: qi02_e0900, window_periods: 15}
     fig4_37: {kind: overlay, thesis: "4.37", run: qi02_e0800, window_periods: 15}
     fig4_38: {kind: overlay, thesis: "4.38", run: qi02_e0700, window_periods: 15}
@@ -495,6 +501,15 @@ bifurcation:
     fig4_26: {thesis: "4.26", model: model2, e: 0.8, nu: 0.94, sweep: a, start: 0.0, stop: 0.29, step: 0.004}
     fig4_29: {thesis: "4.29", model: model2, e: 0.8, nu: 1.2, sweep: a, start: 0.0, stop: 0.22, step: 0.004}
 
+# --- Response rows (figures of kinds time_history, fft, phase, poincare, combined) ---
+# Each row's initial condition is classified (roll.analysis.classify) and its record of
+# `periods` forcing periods starts at the classifier's settling time
+# (roll.mapping.records); the row title names the regime and the periods discarded.
+# The settings are the regime table's (bifurcation.classifier), so that a row shows
+# what results/tables/regimes.csv classifies at that initial condition.
+responses:
+  classifier: {settle_max: 2000, lyap_periods: 400, zero_one_c: 32}
+
 # --- Initial conditions of the response panels that name a regime (Sec. 3.4.1) ---
 # (roll.mapping.search, rules panel_search / simulate_searched): the first of n_ic
 # seeded grazing-orbit sample points whose classified regime is the panel's target.
@@ -503,3 +518,42 @@ panel_search:
   seed: 0
   threads: 1
   classifier: {settle_max: 2000, lyap_periods: 400, zero_one_c: 32}
+
+# --- Beyond the thesis: attractors, dynamical integrity, continuation (issue 18) ---------
+# workflow/rules/integrity.smk.  Every grid point labelled by the attractor it reaches,
+# the attractors continued over a (and over nu at a = 0.08, the case of Fig. 3.24), and
+# the integrity measures GIM, IIM, LIM, IF, the Dover cliff, the uncertainty exponent and
+# the basin entropy against a; run-length and resolution studies.  Paper size (201 x 201,
+# a-step 0.002) in config/paper.yaml.
+integrity:
+  threads: 1
+  n: 51
+  periods: 100          # the thesis horizon: S_f at N = 100, as in the basin figures
+  settle: 100           # attractors read after 200 periods
+  window: 64
+  radii: [0.02, 0.05]
+  match_distance: 0.1
+  check_doubling: true
+  profiles:
+    models: [{model: elastic, e: 1.0}, {model: model1, e: 0.8}, {model: model2, e: 0.8}]
+    nu: [0.88, 0.94, 1.2]
+    a_min: 0.0
+    a_max: 0.3
+    a_step: 0.01
+  nu_sweeps:
+    - {model: elastic, e: 1.0, a: 0.08, nu_min: 0.6, nu_max: 1.4, nu_step: 0.02}
+  run_length: {model: elastic, e: 1.0, nu: 0.88, a: [0.12, 0.13, 0.14, 0.26, 0.28], periods: [100, 1000, 3000]}
+  resolution: {model: elastic, e: 1.0, nu: 0.88, a: [0.06, 0.13], n: [51, 101, 201]}
+  figures:
+    integrity_profile_nu0.88: {kind: profile, nu: 0.88, thesis: "I.1"}
+    integrity_profile_nu0.94: {kind: profile, nu: 0.94, thesis: "I.2"}
+    integrity_profile_nu1.2: {kind: profile, nu: 1.2, thesis: "I.3"}
+    attractor_shares_nu0.88: {kind: shares, nu: 0.88, thesis: "I.4"}
+    attractor_shares_nu0.94: {kind: shares, nu: 0.94, thesis: "I.5"}
+    attractor_shares_nu1.2: {kind: shares, nu: 1.2, thesis: "I.6"}
+    attractor_continuation_nu0.88: {kind: continuation, nu: 0.88, thesis: "I.7"}
+    attractor_continuation_a0.08: {kind: continuation, case: elastic_a0.08_e1_nu, thesis: "I.8"}
+    attractor_basins_elastic_nu0.88: {kind: basins, case: elastic_nu0.88_e1, a: [0.1, 0.12, 0.13, 0.14, 0.16, 0.28], thesis: "I.9"}
+    attractor_basins_model2_nu0.88: {kind: basins, case: model2_nu0.88_e0.8, a: [0.12, 0.14, 0.16, 0.18, 0.2, 0.22], thesis: "I.10"}
+    integrity_run_length: {kind: run_length, thesis: "I.11"}
+    integrity_resolution: {kind: resolution, thesis: "I.12"}

@@ -17,7 +17,7 @@ basins:
 figures:
   fig3_02: {n: 2001}
   fig3_03: {n: 2001}
-  fig3_05: &nu088 {periods: 2000, transient: 1500, window: [1960, 2000]}
+  fig3_05: &nu088 {periods: 1000, window: [960, 1000]}
   fig3_06: *nu088
   fig3_07: *nu088
   fig3_08: *nu088
@@ -29,7 +29,7 @@ figures:
   fig3_18: *nu088
   fig3_19: *nu088
   fig3_20: *nu088
-  fig4_02: &resp4 {periods: 2000, transient: 1500, window: [1960, 2000]}
+  fig4_02: &resp4 {periods: 1000, window: [960, 1000]}
   fig4_03: *resp4
   fig4_04: *resp4
   fig4_05: *resp4
@@ -96,7 +96,24 @@ bifurcation:
     fig4_26: {step: 0.002}
     fig4_29: {step: 0.002}
 
+# Response rows: classified with the paper regime table's settings.
+responses:
+  classifier: {settle_max: 3000, lyap_periods: 1000, zero_one_c: 64}
+
 # Initial-condition searches of the response panels that name a regime.
 panel_search:
   n_ic: 128
   classifier: {settle_max: 3000, lyap_periods: 1000, zero_one_c: 64}
+
+integrity:
+  n: 201
+  settle: 400
+  profiles:
+    models: [{model: elastic, e: 1.0}, {model: model1, e: 0.8}, {model: model2, e: 0.8}, {model: rk, e: 0.8}, {model: eqdamp, e: 0.8}]
+    nu: [0.88, 0.94, 1.2]
+    a_min: 0.0
+    a_max: 0.3
+    a_step: 0.002
+  nu_sweeps:
+    - {model: elastic, e: 1.0, a: 0.08, nu_min: 0.6, nu_max: 1.4, nu_step: 0.01}
+  resolution: {model: elastic, e: 1.0, nu: 0.88, a: [0.06, 0.1, 0.13, 0.16], n: [51, 101, 201, 401]}

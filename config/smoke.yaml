@@ -17,7 +17,7 @@ basins:
   n: 21
   periods: 20
   window: 8
-  sf: {n: 11, periods: 20, a_min: 0.0, a_max: 0.3, a_step: 0.03, chunks: 1}
+  sf: {n: 11, periods: 20, periods_long: 80, a_min: 0.0, a_max: 0.3, a_step: 0.03, chunks: 1}
   map: {n: 7, periods: 20, nu_min: 0.6, nu_max: 1.4, nu_step: 0.4, a_min: 0.0, a_max: 0.3, a_step: 0.06, chunks: 1}
   convergence: {base_n: 11, base_periods: 20, periods: [10, 20], n: [7, 11], steps_per_period: [32, 64],
                 cases: [{model: elastic, nu: 0.88, a: 0.12, e: 1.0}]}
@@ -32,7 +32,6 @@ figures:
   # the overlays of Figs. 4.32-4.34 whole (the Model 2 run of Fig. 4.34 is a golden).
   fig3_05: &nu088
     periods: 40
-    transient: 20
     window: [30, 40]
     panels:
       - {a: 0.02,  search: {regime: period_one}}
@@ -50,7 +49,7 @@ figures:
   fig3_18: *nu12
   fig3_19: *nu12
   fig3_20: *nu12
-  fig4_02: &resp4 {periods: 40, transient: 20, window: [30, 40]}
+  fig4_02: &resp4 {periods: 40, window: [30, 40]}
   fig4_03: {<<: *resp4, panels: [{a: 0.06, z0: 0.11, dz0: -0.19, model: model1, e: 0.8, label: "Inelastic impact (Model 1), e = 0.8"}]}
   fig4_04: {<<: *resp4, panels: [{a: 0.084, z0: 0.15, dz0: 0.31, label: "Elastic impact, e = 1"}]}
   fig4_05: {<<: *resp4, panels: [{a: 0.084, z0: 0.01, dz0: 0.03, model: model1, e: 0.8, label: "Inelastic impact (Model 1), e = 0.8"}]}
@@ -122,7 +121,24 @@ bifurcation:
     fig4_26: *bif_smoke
     fig4_29: *bif_smoke
 
+# Response rows: classified with the smoke regime table's settings.
+responses:
+  classifier: {settle_max: 600, lyap_periods: 200, zero_one_c: 8}
+
 # Initial-condition searches of the response panels that name a regime.
 panel_search:
   n_ic: 4
   classifier: {settle_max: 600, lyap_periods: 200, zero_one_c: 8}
+
+integrity:
+  n: 15
+  periods: 20
+  settle: 20
+  window: 16
+  profiles: {models: [{model: elastic, e: 1.0}, {model: model2, e: 0.8}], nu: [0.88, 0.94, 1.2], a_min: 0.0, a_max: 0.3, a_step: 0.06}
+  nu_sweeps: [{model: elastic, e: 1.0, a: 0.08, nu_min: 0.6, nu_max: 1.4, nu_step: 0.4}]
+  run_length: {model: elastic, e: 1.0, nu: 0.88, a: [0.13], periods: [20, 40]}
+  resolution: {model: elastic, e: 1.0, nu: 0.88, a: [0.13], n: [11, 15]}
+  figures:  # dicts merge over config.yaml's: every figure is listed, the basins at smoke amplitudes
+    attractor_basins_elastic_nu0.88: {a: [0.12, 0.24]}
+    attractor_basins_model2_nu0.88: {a: [0.12, 0.18]}

@@ -118,10 +118,11 @@ properties:
         type: object
         additionalProperties: false
         default: {}
-        orderedKeys: [[a_min, a_max]]
+        orderedKeys: [[a_min, a_max], [periods, periods_long]]
         properties:
           n: {description: "Grid points per axis.", type: integer, minimum: 3, maximum: 4001, default: 51}
           periods: {description: "Forcing periods per trajectory.", type: integer, minimum: 1, maximum: 100000, default: 100}
+          periods_long: {description: "Forcing periods of the long-run twin of every S_f sweep (dataset <sweep>_N<periods_long>), drawn dashed beside it: the run-length check of the S_f figures (>= periods; null, the default: none; config/config.yaml sets 400).", type: [integer, "null"], minimum: 1, maximum: 100000, default: null}
           a_min: {description: "First amplitude of the a-grid.", type: number, minimum: 0, maximum: 10, default: 0.0}
           a_max: {description: "Last amplitude of the a-grid (>= a_min).", type: number, minimum: 0, maximum: 10, default: 0.3}
           a_step: {description: "Step of the a-grid (> 0).", type: number, exclusiveMinimum: 0, maximum: 10, default: 0.004}
@@ -195,6 +196,41 @@ properties:
           phi_capsize_deg: {description: "Capsize angle (deg); a run passing +-phi_c stops as capsized (thesis 82).", type: number, exclusiveMinimum: 0, maximum: 180, default: 82.0}
           v_stick: {description: "Rebound speed (rad/s) below which accumulating impacts end in sticking to the barrier.", type: number, minimum: 0, maximum: 0.1, default: 1.0e-6}
           formulation: {description: "'model2' (as Model 2 of chapter 4): eq. 5.17 in the Ivanov coordinates (S, V); 'rk' (as R.K.): (phi, phi') with the impact map phi' -> -e phi' (same physics).", type: string, enum: [model2, rk], default: model2}
+      readings:
+        description: >
+          Readings of the model predicted beside `model` (the default reading, named
+          "identified"): each sets some model keys (no defaults: the others are those of
+          `model`) and gets its own wave-amplitude calibration and prediction runs
+          (results/experiment/readings/<name>/), the predictions table columns
+          <column>_<name> and, where a reduction figure names it, its markers there.
+          Errata 24 and 32: stopwatch_wn = Sec. 5.2.2's omega_n = 4.83 rad/s with the printed C3, C5.
+        type: object
+        default: {}
+        propertyNames:
+          pattern: "^[a-z][a-z0-9_]*$"
+          not: {const: identified}
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [model]
+          properties:
+            label: {description: "Words naming the reading in legends (its model keys are added).", type: string, minLength: 1, maxLength: 60}
+            model:
+              description: Model keys of this reading (ranges as in `model`).
+              type: object
+              additionalProperties: false
+              minProperties: 1
+              properties:
+                omega_n: {type: number, exclusiveMinimum: 0, maximum: 100}
+                zeta: {type: number, minimum: 0, maximum: 10}
+                a: {type: number, minimum: 0, maximum: 100}
+                n_eff: {type: number, minimum: 0, maximum: 1000}
+                c3: {type: number, minimum: -1000, maximum: 1000}
+                c5: {type: number, minimum: -1000, maximum: 1000}
+                e: {type: number, exclusiveMinimum: 0, maximum: 1}
+                c1: {type: number, minimum: -100, maximum: 0}
+                c2: {type: number, minimum: -100, maximum: 0}
+                phi_capsize_deg: {type: number, exclusiveMinimum: 0, maximum: 180}
       excitation:
         description: Wave moment of eqs. 5.13-5.15; principal wave frequency 2 N_m.
         type: object
@@ -592,6 +628,169 @@ properties:
           pattern: "^[A-Za-z][A-Za-z0-9_]{0,60}$"
         additionalProperties:
           $ref: "#/$defs/bifurcation_diagram"
+  integrity:
+    description: >
+      Beyond the thesis's S_f (issue 18; roll.mapping.attractor_basins, continuation,
+      profiles, integrity, fractal, integrity_study; workflow/rules/integrity.smk): every
+      grid point labelled by the attractor it reaches (periodic by period and impacts per
+      period, chaotic by a positive Lyapunov exponent, capsize as the attractor at
+      infinity), the attractors continued over a (and over nu) by seeding and matching,
+      and the dynamical integrity measures GIM, IIM, LIM and IF (Soliman & Thompson 1989,
+      Rega & Lenci 2005) with the Dover cliff, the uncertainty exponent and the basin
+      entropy of each safe basin; run-length and grid-resolution studies. Absent: no
+      integrity targets.
+    type: object
+    additionalProperties: false
+    properties:
+      threads:
+        description: Numba threads of each job.
+        type: integer
+        minimum: 1
+        maximum: 256
+        default: 1
+      n:
+        description: Grid points per axis of the basin grid over the grazing orbit.
+        type: integer
+        minimum: 5
+        maximum: 4001
+        default: 51
+      periods:
+        description: The thesis's capsize horizon N (forcing periods) at which S_f is read.
+        type: integer
+        minimum: 1
+        maximum: 1000000
+        default: 100
+      settle:
+        description: Further forcing periods before the attractors are read (and after which GIM, IIM, LIM are measured).
+        type: integer
+        minimum: 0
+        maximum: 1000000
+        default: 100
+      window:
+        description: Trailing stroboscopic samples for the attractor labels (at most periods + settle + 1, at most 65).
+        type: integer
+        minimum: 2
+        maximum: 65
+        default: 64
+      radii:
+        description: IIM opening disk radii in the (z0, z0') plane (nondimensional); state several to show the dependence.
+        type: array
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0, maximum: 1}
+        default: [0.02, 0.05]
+      match_distance:
+        description: Largest point-set distance at which an attractor at the next parameter value continues one at the previous.
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1
+        default: 0.1
+      check_doubling:
+        description: Continue every safe trajectory for another periods + settle and report the fraction of labels that change.
+        type: boolean
+        default: true
+      entropy_box:
+        description: Box size (grid cells per side) of the basin entropy.
+        type: integer
+        minimum: 2
+        maximum: 100
+        default: 5
+      profiles:
+        description: Continuations over a, one per (model, e) and nu.
+        type: object
+        additionalProperties: false
+        required: [models, nu]
+        orderedKeys: [[a_min, a_max]]
+        properties:
+          models:
+            type: array
+            minItems: 1
+            items:
+              type: object
+              additionalProperties: false
+              required: [model]
+              properties:
+                model: {$ref: "#/$defs/model"}
+                e: {$ref: "#/$defs/restitution"}
+          nu:
+            type: array
+            minItems: 1
+            items: {type: number, exclusiveMinimum: 0, maximum: 10}
+          a_min: {type: number, minimum: 0, maximum: 10, default: 0.0}
+          a_max: {type: number, minimum: 0, maximum: 10, default: 0.3}
+          a_step: {type: number, exclusiveMinimum: 0, maximum: 10, default: 0.01}
+      nu_sweeps:
+        description: Continuations over nu at a fixed a (e.g. a = 0.08, the case of thesis Fig. 3.24).
+        type: array
+        default: []
+        items:
+          type: object
+          additionalProperties: false
+          required: [a, nu_min, nu_max, nu_step]
+          orderedKeys: [[nu_min, nu_max]]
+          properties:
+            model: {$ref: "#/$defs/model"}
+            e: {$ref: "#/$defs/restitution"}
+            a: {type: number, minimum: 0, maximum: 10}
+            nu_min: {type: number, exclusiveMinimum: 0, maximum: 10}
+            nu_max: {type: number, exclusiveMinimum: 0, maximum: 10}
+            nu_step: {type: number, exclusiveMinimum: 0, maximum: 10}
+      run_length:
+        description: S_f, the attractors and the integrity measures at several run lengths N (labels converged when they do not change).
+        type: object
+        additionalProperties: false
+        required: [nu, a, periods]
+        properties:
+          model: {$ref: "#/$defs/model"}
+          e: {$ref: "#/$defs/restitution"}
+          nu: {type: number, exclusiveMinimum: 0, maximum: 10}
+          a:
+            type: array
+            minItems: 1
+            items: {type: number, minimum: 0, maximum: 10}
+          periods:
+            type: array
+            minItems: 2
+            items: {type: integer, minimum: 1, maximum: 1000000}
+      resolution:
+        description: GIM, IIM and LIM on several grid sizes n.
+        type: object
+        additionalProperties: false
+        required: [nu, a, n]
+        properties:
+          model: {$ref: "#/$defs/model"}
+          e: {$ref: "#/$defs/restitution"}
+          nu: {type: number, exclusiveMinimum: 0, maximum: 10}
+          a:
+            type: array
+            minItems: 1
+            items: {type: number, minimum: 0, maximum: 10}
+          n:
+            type: array
+            minItems: 2
+            items: {type: integer, minimum: 5, maximum: 4001}
+      figures:
+        description: Figures of the stage keyed by id, each with a caption file workflow/report/<id>.rst.
+        type: object
+        default: {}
+        propertyNames:
+          pattern: "^[A-Za-z][A-Za-z0-9_.]{0,60}$"
+        additionalProperties:
+          $ref: "#/$defs/integrity_figure"
+  responses:
+    description: >
+      Response rows (figures of kinds time_history, fft, phase, poincare, combined;
+      roll.mapping.records): each row's initial condition is classified with these
+      settings and its record of `periods` forcing periods starts at the
+      classifier's settling time, so that time history, spectrum, phase portrait and
+      Poincare map show the regime the row title names (with the periods
+      discarded). Searched panels use panel_search.classifier; overlays are
+      recorded from the initial condition.
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      classifier:
+        $ref: "#/$defs/classifier_settings"
   panel_search:
     description: >
       Reproducible search for the initial condition of a response panel that names a
@@ -875,22 +1074,24 @@ $defs:
         maximum: 10
       e: {$ref: "#/$defs/restitution"}
       periods:
-        description: Forcing periods simulated (>= 1).
+        description: Forcing periods recorded per row (>= 1) - after the regime classifier's settling time (responses.classifier), except for overlays, which start at the initial condition; a Poincare map has periods + 1 strobes.
         type: integer
         minimum: 1
         maximum: 1000000
         default: 400
       transient:
-        description: Forcing periods discarded before drawing (0 <= transient < periods).
+        description: Forcing periods of an overlay not drawn (0 <= transient < periods); the other kinds take 0 (they start after the classifier's settling time).
         type: integer
         minimum: 0
         maximum: 1000000
         default: 0
       window:
         description: >
-          Section [start, end] of a time_history, in forcing periods (tau = k 2 pi / nu);
-          null shows the whole post-transient record. Ignored by the other kinds, which
-          always use the whole post-transient record.
+          Section [start, end] of a time_history (also the time-history column of
+          combined figures), in forcing periods from the start of the record (the
+          classifier's settling time; the initial condition for overlays); null shows
+          the whole record. Ignored by the other kinds, which always use the whole
+          (settled) record.
         type: [array, "null"]
         items: {type: number, minimum: 0}
         minItems: 2
@@ -1091,21 +1292,23 @@ $defs:
       pad_s: {description: "Time (s) shown either side of the sticking episode.", type: number, exclusiveMinimum: 0, maximum: 1000, default: 1.5}
       motor_speeds: {description: "Motor speeds (rad/s) of the reduction (black 2.4, grey 2.8 as in the thesis) and restitution figures.", type: array, items: {type: number, exclusiveMinimum: 0, maximum: 100}, minItems: 1, default: [2.4, 2.8]}
       laws: {description: "Restitution laws of the reduction figure.", type: array, items: {type: string, enum: [constant, velocity]}, minItems: 1, default: [constant, velocity]}
+      readings: {description: "Readings of the model drawn by the reduction figure: identified (the model block) and names of experiment.readings.", type: array, items: {type: string, pattern: "^[a-z][a-z0-9_]*$"}, minItems: 1, uniqueItems: true, default: [identified]}
 
   eqdamp_figure:
     description: >
       One figure of the eqdamp study: overlay (Figs. 4.36-4.40: rk, Model 2, eqdamp
       histories, phase plot, steady-state impacts), history / energy (Figs. 4.41-4.46:
       q or E(q, q') of Model 2 against eqdamp per window), surface (Figs. 4.47-4.50:
-      3-D error surfaces) or contour (Figs. 4.51-4.54).
+      3-D error surfaces), contour (Figs. 4.51-4.54) or impact_arc (Fig. 4.35: the
+      undamped roll impacting the barrier, eq. 4.19; needs eps).
     type: object
     additionalProperties: false
     required: [kind]
     properties:
       kind:
-        description: overlay, history, energy, surface or contour.
+        description: overlay, history, energy, surface, contour or impact_arc.
         type: string
-        enum: [overlay, history, energy, surface, contour]
+        enum: [overlay, history, energy, surface, contour, impact_arc]
       thesis: {$ref: "#/$defs/thesis"}
       run:
         description: Name of an entry of eqdamp.runs (kinds overlay, history, energy).
@@ -1161,6 +1364,56 @@ $defs:
         maxItems: 2
         items: {type: string, enum: [pi, "2pi"]}
         default: [pi, "2pi"]
+      eps:
+        description: "Kind impact_arc: the barrier angle over the response amplitude, eps = phi_i / phi_A (required)."
+        type: number
+        exclusiveMinimum: -1
+        exclusiveMaximum: 1
+      e:
+        description: "Kind impact_arc: coefficient of restitution of the impacts (1: every arc the same); default 1."
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1
+      arcs:
+        description: "Kind impact_arc: number of arcs (impacts) drawn; default 3."
+        type: integer
+        minimum: 1
+        maximum: 100
+  integrity_figure:
+    description: One figure of the integrity stage.
+    type: object
+    additionalProperties: false
+    required: [kind]
+    properties:
+      kind:
+        type: string
+        enum: [profile, shares, continuation, basins, run_length, resolution]
+      thesis:
+        description: Label in the report, "I.<k>" (figures beyond the thesis) or the thesis figure it accompanies.
+        type: string
+        pattern: "^(I\\.[0-9]+|[0-9]+\\.[0-9]+[a-z]?)$"
+      nu:
+        description: The frequency ratio of a profile, shares or continuation figure over a (one of profiles.nu).
+        type: number
+        exclusiveMinimum: 0
+        maximum: 10
+      case:
+        description: One dataset by name (e.g. elastic_nu0.88_e1, elastic_a0.08_e1_nu).
+        type: string
+      models:
+        description: The (model, e) drawn (default every profiles model).
+        type: array
+        items:
+          type: object
+          additionalProperties: false
+          required: [model]
+          properties:
+            model: {$ref: "#/$defs/model"}
+            e: {$ref: "#/$defs/restitution"}
+      a:
+        description: Amplitudes of the panels of a basins figure (the nearest values of the continuation).
+        type: array
+        items: {type: number, minimum: 0, maximum: 10}
   bifurcation_diagram:
     description: One bifurcation diagram - a sweep of a (nu fixed) or of nu (a fixed).
     type: object
