@@ -135,7 +135,7 @@ integrity:
   periods: 20
   settle: 20
   window: 16
-  profiles: {models: [{model: elastic, e: 1.0}, {model: model2, e: 0.8}], nu: [0.88, 0.94, 1.2], a_min: 0.0, a_max: 0.3, a_step: 0.06}
+  profiles: {models: [{model: elastic, e: 1.0}, {model: model1, e: 0.8}, {model: model2, e: 0.8}], nu: [0.88, 0.94, 1.2], a_min: 0.0, a_max: 0.3, a_step: 0.06}
   nu_sweeps: [{model: elastic, e: 1.0, a: 0.08, nu_min: 0.6, nu_max: 1.4, nu_step: 0.4}]
   run_length: {model: elastic, e: 1.0, nu: 0.88, a: [0.13], periods: [20, 40]}
   resolution: {model: elastic, e: 1.0, nu: 0.88, a: [0.13], n: [11, 15]}

@@ -41,7 +41,7 @@ def test_every_thesis_figure_has_a_section_and_its_chapter():
     names = [name for _, name, _ in figure_entries(config)]
     assert len(names) > 80
     beyond = [n for s, n, _ in figure_entries(config) if s == "integrity.figures"]
-    assert len(beyond) == 12
+    assert len(beyond) == 19
     for name in names:
         sub = RP.figure_subcategory(config, name)
         chapter = RP.figure_category(config, name)

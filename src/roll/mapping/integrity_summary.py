@@ -86,29 +86,27 @@ def _continuation_rows(ds: xr.Dataset, name: str) -> list[dict]:
     return rows
 
 
+def _study_rows(ds: xr.Dataset, study: str, dim: str, quantity: str, value, comment) -> list[dict]:
+    """One row per (a, ``dim``) point of a study: ``value(i, j)`` and ``comment(i, j)``."""
+    base = {"case": study, "model": ds.attrs["model"], "e": ds.attrs["e"]}
+    return [{**base, "fixed": f"a = {a:g}", "quantity": f"{quantity} = {int(n)}",
+             "value": float(value(i, j)), "comment": comment(i, j)}
+            for i, a in enumerate(ds.a.values) for j, n in enumerate(ds[dim].values)]
+
+
 def _run_length_rows(ds: xr.Dataset) -> list[dict]:
-    base = {"case": "run_length", "model": ds.attrs["model"], "e": ds.attrs["e"]}
-    rows = []
-    for i, a in enumerate(ds.a.values):
-        for j, n in enumerate(ds.periods.values):
-            rows.append({**base, "fixed": f"a = {a:g}", "quantity": f"S_f at N = {int(n)}",
-                         "value": float(ds.sf_horizon.values[i, j]),
-                         "comment": f"labels changed at the next N: {ds.label_change.values[i, j]:.3f}; "
-                                    f"{ds.attractors.values[i, j]}"})
-    return rows
+    return _study_rows(
+        ds, "run_length", "periods", "S_f at N", lambda i, j: ds.sf_horizon.values[i, j],
+        lambda i, j: (f"labels changed at the next N: {ds.label_change.values[i, j]:.3f}; "
+                      f"{ds.attractors.values[i, j]}"))
 
 
 def _resolution_rows(ds: xr.Dataset) -> list[dict]:
-    base = {"case": "resolution", "model": ds.attrs["model"], "e": ds.attrs["e"]}
-    rows = []
-    for i, a in enumerate(ds.a.values):
-        for j, n in enumerate(ds.n.values):
-            iim = ", ".join(f"{v:.3f}" for v in ds.iim.values[i, j])
-            rows.append({**base, "fixed": f"a = {a:g}", "quantity": f"GIM at n = {int(n)}",
-                         "value": float(ds.gim.values[i, j]),
-                         "comment": f"IIM (r = {', '.join(f'{r:g}' for r in ds.radius.values)}): "
-                                    f"{iim}; LIM {float(ds.lim.values[i, j]):.3f}"})
-    return rows
+    radii = ", ".join(f"{r:g}" for r in ds.radius.values)
+    return _study_rows(
+        ds, "resolution", "n", "GIM at n", lambda i, j: ds.gim.values[i, j],
+        lambda i, j: (f"IIM (r = {radii}): " + ", ".join(f"{v:.3f}" for v in ds.iim.values[i, j])
+                      + f"; LIM {float(ds.lim.values[i, j]):.3f}"))
 
 
 def summary_rows(datasets) -> list[dict]:

@@ -20,6 +20,7 @@ import xarray as xr
 from roll.plots import style
 
 __all__ = ["PALETTE", "CAPSIZE_FACE", "OUTSIDE_FACE", "BOUNDED_KINDS", "attractor_colour",
+           "attractor_marker", "attractor_hatch", "MARKERS", "HATCHES",
            "model_name", "kind_names", "impacts_text", "describe", "wrap_text",
            "attractor_text", "parse_events", "present_ids", "carried_text"]
 
@@ -49,6 +50,23 @@ def attractor_colour(gid: int) -> str:
     if gid < 1:
         return CAPSIZE_FACE if gid == -1 else OUTSIDE_FACE
     return PALETTE[(gid - 1) % len(PALETTE)]
+
+
+#: Markers (continuation diagram) and hatches (basin shares) of the successive passes
+#: through :data:`PALETTE`, so ids that share a colour (1 and 21, ...) still differ.
+MARKERS = ("o", "s", "D", "^", "v")
+HATCHES = ("", "////", "....", "xxxx", "\\\\")
+
+
+def attractor_marker(gid: int) -> str:
+    """The marker of global attractor id ``gid`` (>= 1): "o" for ids 1-20, then "s", ..."""
+    return MARKERS[((max(int(gid), 1) - 1) // len(PALETTE)) % len(MARKERS)]
+
+
+def attractor_hatch(gid: int) -> str:
+    """The hatch of global attractor id ``gid`` in filled areas: none for ids 1-20, then
+    one hatch per further pass through the palette."""
+    return HATCHES[((max(int(gid), 1) - 1) // len(PALETTE)) % len(HATCHES)]
 
 
 def model_name(ds: xr.Dataset, with_e: bool = False) -> str:

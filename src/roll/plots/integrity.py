@@ -36,7 +36,8 @@ from matplotlib.patches import Patch
 from roll.physics import grazing_orbit
 from roll.plots import style
 from roll.plots.attractor_legend import (BOUNDED_KINDS, CAPSIZE_FACE, OUTSIDE_FACE,
-                                        attractor_colour, attractor_text, carried_text,
+                                        attractor_colour, attractor_hatch, attractor_marker,
+                                        attractor_text, carried_text,
                                         kind_names, model_name, parse_events, present_ids,
                                         wrap_text)
 from roll.plots.basins import DZ_LABEL, Z_LABEL
@@ -238,7 +239,8 @@ def shares_figure(datasets: Sequence[xr.Dataset], entry: Mapping, out, thesis_fi
         ids, rows = _share_rows(ds)
         big = [g for g, row in zip(ids, rows) if row.max() >= min_share]
         small = [g for g in ids if g not in big]
-        handles = [Patch(color=attractor_colour(g)) for g in big]
+        handles = [Patch(facecolor=attractor_colour(g), hatch=attractor_hatch(g), edgecolor="white")
+                   for g in big]
         labels = [attractor_text(ds, g, LEGEND_WRAP) for g in big]
         if small:  # drawn in their colours, named together
             handles.append(Patch(facecolor="none", edgecolor="none"))
@@ -252,8 +254,10 @@ def shares_figure(datasets: Sequence[xr.Dataset], entry: Mapping, out, thesis_fi
         name, x = _parameter(ds)
         ids, rows = _share_rows(ds)
         if ids:
-            ax.stackplot(x, rows, colors=[attractor_colour(g) for g in ids], lw=0.3,
-                         edgecolor="white")
+            areas = ax.stackplot(x, rows, colors=[attractor_colour(g) for g in ids], lw=0.3,
+                                 edgecolor="white")
+            for area, g in zip(areas, ids):
+                area.set_hatch(attractor_hatch(g))
         total = rows.sum(axis=0)
         ax.fill_between(x, total, total + 1.0 - np.asarray(ds["gim"].values, float), lw=0,
                         **hatch)
@@ -288,7 +292,8 @@ def continuation_figure(datasets: Sequence[xr.Dataset], entry: Mapping, out,
     legends, common = [], {}
     for ds in datasets:
         ids = present_ids(ds, BOUNDED_KINDS)
-        legends.append(([Line2D([], [], ls="none", marker="o", ms=4, color=attractor_colour(g))
+        legends.append(([Line2D([], [], ls="none", marker=attractor_marker(g), ms=4,
+                                color=attractor_colour(g))
                          for g in ids], [attractor_text(ds, g, LEGEND_WRAP) for g in ids]))
         kinds = {ev["kind"] for ev in _events(ds, ids)}
         for kind in (k for k in EVENT_MARKERS if k in kinds):
@@ -318,7 +323,7 @@ def continuation_figure(datasets: Sequence[xr.Dataset], entry: Mapping, out,
             for filled in (True, False):
                 sel = (share > 0) == filled
                 if sel.any():
-                    ax.scatter(xs[sel].ravel(), q[sel].ravel(), s=5, marker="o", lw=0.6,
+                    ax.scatter(xs[sel].ravel(), q[sel].ravel(), s=5, marker=attractor_marker(g), lw=0.6,
                                facecolors=colour if filled else "none", edgecolors=colour)
         ax.margins(y=0.18)
         stacked: dict = {}
