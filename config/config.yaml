@@ -37,6 +37,7 @@ basins:
     n: 51
     periods: 100
     periods_long: 400  # each S_f curve also after 400 periods (dashed): the run-length check
+    a_step_long: 0.008 # ... on every other amplitude (the default run stays inside 15 minutes)
     a_min: 0.0
     a_max: 0.3
     a_step: 0.004
@@ -553,7 +554,14 @@ integrity:
     attractor_shares_nu1.2: {kind: shares, nu: 1.2, thesis: "I.6"}
     attractor_continuation_nu0.88: {kind: continuation, nu: 0.88, thesis: "I.7"}
     attractor_continuation_a0.08: {kind: continuation, case: elastic_a0.08_e1_nu, thesis: "I.8"}
-    attractor_basins_elastic_nu0.88: {kind: basins, case: elastic_nu0.88_e1, a: [0.1, 0.12, 0.13, 0.14, 0.16, 0.28], thesis: "I.9"}
-    attractor_basins_model2_nu0.88: {kind: basins, case: model2_nu0.88_e0.8, a: [0.12, 0.14, 0.16, 0.18, 0.2, 0.22], thesis: "I.10"}
+    attractor_basins_elastic_nu0.88: {kind: basins, case: elastic_nu0.88_e1, a: [0.04, 0.096, 0.1, 0.112, 0.116, 0.12, 0.132, 0.14, 0.28], thesis: "I.9"}
+    attractor_basins_model2_nu0.88: {kind: basins, case: model2_nu0.88_e0.8, a: [0.08, 0.128, 0.14, 0.16, 0.18, 0.22], thesis: "I.10"}
+    attractor_basins_elastic_nu0.94: {kind: basins, case: elastic_nu0.94_e1, a: [0.04, 0.072, 0.08, 0.088, 0.096, 0.104], thesis: "I.13"}
+    attractor_basins_elastic_nu1.2: {kind: basins, case: elastic_nu1.2_e1, a: [0.04, 0.056, 0.064, 0.08, 0.104, 0.12], thesis: "I.14"}
+    attractor_basins_model1_nu0.88: {kind: basins, case: model1_nu0.88_e0.8, a: [0.08, 0.104, 0.12, 0.14, 0.16, 0.18], thesis: "I.15"}
+    attractor_basins_model1_nu0.94: {kind: basins, case: model1_nu0.94_e0.8, a: [0.04, 0.072, 0.08, 0.088, 0.096, 0.104], thesis: "I.16"}
+    attractor_basins_model1_nu1.2: {kind: basins, case: model1_nu1.2_e0.8, a: [0.04, 0.064, 0.096, 0.104, 0.12, 0.136], thesis: "I.17"}
+    attractor_basins_model2_nu0.94: {kind: basins, case: model2_nu0.94_e0.8, a: [0.088, 0.096, 0.104, 0.12, 0.128, 0.136], thesis: "I.18"}
+    attractor_basins_model2_nu1.2: {kind: basins, case: model2_nu1.2_e0.8, a: [0.04, 0.096, 0.104, 0.12, 0.136, 0.144], thesis: "I.19"}
     integrity_run_length: {kind: run_length, thesis: "I.11"}
     integrity_resolution: {kind: resolution, thesis: "I.12"}

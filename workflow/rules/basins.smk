@@ -64,7 +64,7 @@ if BASINS["sf"]["chunks"] == 1:
         output:
             "results/sf/{sweep}.nc",
         params:
-            run=lambda w: BF.sf_run(config, BASIN_PLAN, w.sweep, BASIN_PLAN.sf_a.tolist()),
+            run=lambda w: BF.sf_run(config, BASIN_PLAN, w.sweep, BASIN_PLAN.sf_values(w.sweep).tolist()),
             drop=BF.SF_DROP,
         log:
             "results/logs/sf/{sweep}.log",
@@ -92,7 +92,7 @@ else:
             "results/sf/chunks/{sweep}_c{i}.nc",
         params:
             run=lambda w: BF.sf_run(config, BASIN_PLAN, w.sweep, BF.chunk(
-                BASIN_PLAN.sf_a, int(w.i), BASINS["sf"]["chunks"]).tolist()),
+                BASIN_PLAN.sf_values(w.sweep), int(w.i), BASINS["sf"]["chunks"]).tolist()),
             drop=[],
         log:
             "results/logs/sf/{sweep}_c{i}.log",

@@ -176,10 +176,19 @@ class Plan:
     map_a: np.ndarray
     convergence: dict
     sf_long: dict
+    sf_long_a: np.ndarray | None = None
 
     def sf_all(self) -> dict:
         """Every S_f sweep, the N = ``periods`` ones and their long twins."""
         return {**self.sf_sweeps, **self.sf_long}
+
+    def sf_values(self, sweep: str) -> np.ndarray:
+        """The a-grid of S_f sweep ``sweep``: ``sf_long_a`` for a long-run twin
+        (``basins.sf.a_step_long``; every other point of ``sf_a`` at twice the step),
+        else ``sf_a``."""
+        if sweep in self.sf_long and self.sf_long_a is not None:
+            return self.sf_long_a
+        return self.sf_a
 
 
 def plan(config: Mapping) -> Plan:
@@ -191,7 +200,8 @@ def plan(config: Mapping) -> Plan:
                 map_nu=grid(m["nu_min"], m["nu_max"], m["nu_step"]),
                 map_a=grid(m["a_min"], m["a_max"], m["a_step"]),
                 convergence={f"case{i}": c for i, c in enumerate(b["convergence"]["cases"])},
-                sf_long=sf_long_sweeps(figures, sf.get("periods_long")))
+                sf_long=sf_long_sweeps(figures, sf.get("periods_long")),
+                sf_long_a=grid(sf["a_min"], sf["a_max"], sf.get("a_step_long") or sf["a_step"]))
 
 
 def targets(config: Mapping) -> list[str]:
@@ -372,8 +382,10 @@ def sf_curve_note(curve: Mapping) -> str:
     feat, feat_long = sf_features(run), sf_features(twin)
 
     def both(a):
+        long = _values_at(twin, a)
         return (f"{_sf_text(_values_at(run, a))} (N = {n}) / "
-                f"{_sf_text(_values_at(twin, a))} (N = {m})")
+                + (f"{_sf_text(long)} (N = {m})" if np.isfinite(long)
+                   else f"not on the N = {m} grid"))
 
     def pair(key):
         return " / ".join(f"{f(x[key]) if np.isfinite(x[key]) else 'none on the grid'} (N = {k})"
@@ -480,8 +492,8 @@ def dataset_expectation(config: Mapping, p: Plan, path: str) -> dict:
                            variables=NEEDED[folder])
     sf = folder == "sf"
     count = b["sf" if sf else "map"]["chunks"]
-    values = p.sf_a if sf else p.map_nu
     run = (lambda n, v: sf_run(config, p, n, v)) if sf else (lambda n, v: map_run(config, p, n, v))
+    values = p.sf_values(name.rsplit("_c", 1)[0] if "chunks" in parts else name) if sf else p.map_nu
     if "chunks" in parts:  # results/sf/chunks/<sweep>_c<i>.nc
         stem, i = name.rsplit("_c", 1)
         return expectation("basin_sweep_sf_chunk" if sf else "map_sweep_chunk",

@@ -261,6 +261,21 @@ def _capsized_cells(ax, e, nu, z):
                   linewidth=0.0)
 
 
+def _capsized_between(ax, e, nu, z):
+    """Hatch every grid cell between four nodes of ``z`` (nu, e) with a NaN corner:
+    exactly the area filled contours leave empty about a capsized run, so no empty
+    (white, i.e. "100 %") area is left beside it; the axes end at the grid."""
+    bad = ~np.isfinite(z)
+    cell = bad[:-1, :-1] | bad[1:, :-1] | bad[:-1, 1:] | bad[1:, 1:]
+    if cell.any():
+        ax.pcolor(e, nu, np.ma.masked_where(~cell, np.ones(cell.shape)), shading="flat",
+                  cmap=mpl.colors.ListedColormap([CAPSIZED_STYLE["facecolor"]]),
+                  edgecolor=CAPSIZED_STYLE["edgecolor"], hatch=CAPSIZED_STYLE["hatch"],
+                  linewidth=0.0)
+    ax.set_xlim(e[0], e[-1])
+    ax.set_ylim(nu[0], nu[-1])
+
+
 def _capsized_patch():
     return Patch(**CAPSIZED_STYLE, label="capsized (no error defined)")
 
@@ -333,7 +348,7 @@ def contour_figure(surfaces: Mapping[str, xr.Dataset], qi: float, out, thesis_fi
             nu, e, z = _surface_values(ds, qi, r, error, window)
             cs = ax.contourf(e, nu, np.ma.masked_invalid(z), levels=bounds, cmap=cmap,
                              norm=norm, extend="max")
-            _capsized_cells(ax, e, nu, z)
+            _capsized_between(ax, e, nu, z)
             ax.contour(e, nu, np.ma.masked_invalid(z), levels=bounds[1:-1], colors="0.5",
                        linewidths=0.3)
             floor_var = f"floor_{error}_{window}"
@@ -341,7 +356,7 @@ def contour_figure(surfaces: Mapping[str, xr.Dataset], qi: float, out, thesis_fi
                 fl = np.asarray(ds[floor_var].sel(qi=qi).values, dtype=float)
                 jj, kk = np.nonzero(fl > floor_threshold)
                 ax.plot(e[kk], nu[jj], linestyle="none", marker="x", markersize=3.5,
-                        markeredgewidth=0.8, color=style.CYCLE[1], zorder=5)
+                        markeredgewidth=0.8, color=style.CYCLE[1], zorder=5, clip_on=False)
             _label_panel(ax, _panel_title(ds, r, error, window), i, len(axes))
             capsized |= bool(np.any(~np.isfinite(z)))
             i += 1
