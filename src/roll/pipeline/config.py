@@ -45,7 +45,7 @@ STUDY_NAME = re.compile(r"^[a-z][a-z0-9_]{0,40}$")
 #: checks that the thesis writes nowhere else).
 THESIS_RESULT_FOLDERS = frozenset({
     "basins", "benchmarks", "bifurcation", "cache", "convergence", "eqdamp", "experiment",
-    "figures", "logs", "maps", "report", "search", "sf", "sims", "tables"})
+    "figures", "integrity", "logs", "maps", "report", "search", "sf", "sims", "tables"})
 #: The config file of the Snakefile (``configfile:``), relative to the workflow directory.
 BASE_CONFIG = Path("config") / "config.yaml"
 SCHEMA = Path("workflow") / "schemas" / "config.schema.yaml"

@@ -356,7 +356,7 @@ def contour_figure(surfaces: Mapping[str, xr.Dataset], qi: float, out, thesis_fi
                 fl = np.asarray(ds[floor_var].sel(qi=qi).values, dtype=float)
                 jj, kk = np.nonzero(fl > floor_threshold)
                 ax.plot(e[kk], nu[jj], linestyle="none", marker="x", markersize=3.5,
-                        markeredgewidth=0.8, color=style.CYCLE[1], zorder=5, clip_on=False)
+                        markeredgewidth=0.8, color=style.CYCLE[1], zorder=5)
             _label_panel(ax, _panel_title(ds, r, error, window), i, len(axes))
             capsized |= bool(np.any(~np.isfinite(z)))
             i += 1
