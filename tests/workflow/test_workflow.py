@@ -222,9 +222,10 @@ def test_smoke_response_rows_show_what_was_classified(smoke_run):
     from PIL import Image
 
     from roll.pipeline import responses as R
+    from roll.pipeline.config import check_workflow_config
 
-    config = merged_config("config/smoke.yaml")
-    config.setdefault("responses", {})
+    # the merged config as the workflow sees it: validated, schema defaults filled in
+    config = check_workflow_config([str(ROOT / "config" / "smoke.yaml")], ROOT)
     plan = R.plan(config)
     settled = {**plan.settled_cases, **plan.search_cases}
     assert settled
