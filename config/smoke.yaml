@@ -17,7 +17,7 @@ basins:
   n: 21
   periods: 20
   window: 8
-  sf: {n: 11, periods: 20, periods_long: 80, a_min: 0.0, a_max: 0.3, a_step: 0.03, chunks: 1}
+  sf: {n: 11, periods: 20, periods_long: 80, a_step_long: 0.06, a_min: 0.0, a_max: 0.3, a_step: 0.03, chunks: 1}
   map: {n: 7, periods: 20, nu_min: 0.6, nu_max: 1.4, nu_step: 0.4, a_min: 0.0, a_max: 0.3, a_step: 0.06, chunks: 1}
   convergence: {base_n: 11, base_periods: 20, periods: [10, 20], n: [7, 11], steps_per_period: [32, 64],
                 cases: [{model: elastic, nu: 0.88, a: 0.12, e: 1.0}]}

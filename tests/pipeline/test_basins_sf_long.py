@@ -147,3 +147,15 @@ def test_both_run_lengths_are_computed_and_drawn(tmp_path, monkeypatch):
     assert c1 == c2 and (ls1, ls2) == ("-", "--")
     assert seen["legend"] == [r"$\nu = 0.88$", "$N = 10$ periods", "$N = 40$ periods",
                               "95 % Wilson interval"]
+
+
+def test_long_twins_on_their_own_a_grid():
+    """basins.sf.a_step_long puts the long twins on every other amplitude (the default
+    run's budget); the N = periods sweeps keep the full grid."""
+    import copy
+
+    cfg = copy.deepcopy(CONFIG)
+    cfg["basins"]["sf"]["a_step_long"] = 0.02
+    p = BF.plan(cfg)
+    np.testing.assert_allclose(p.sf_values("elastic_nu0.88_e1"), [0.11, 0.12, 0.13], atol=1e-12)
+    np.testing.assert_allclose(p.sf_values("elastic_nu0.88_e1_N40"), [0.11, 0.13], atol=1e-12)
