@@ -39,6 +39,7 @@ def main(argv=None) -> int:
 
     from roll.integrate.batch import set_threads  # noqa: PLC0415
     from roll.mapping.basins import basin_sweep  # noqa: PLC0415
+    from roll.mapping.attractor_basins import default_window  # noqa: PLC0415
     from roll.mapping.profiles import integrity_sweep  # noqa: PLC0415
     from roll.params import RollParams  # noqa: PLC0415
 
@@ -52,7 +53,7 @@ def main(argv=None) -> int:
     t_base = time.perf_counter() - t0
     t0 = time.perf_counter()
     ds = integrity_sweep(p, "a", a, args.n, args.periods, args.settle, threads=threads,
-                         window=min(64, max(2, (args.periods + args.settle) // 4 + 1)),
+                         window=default_window(args.periods, args.settle),
                          check_doubling=not args.no_doubling)
     t_cont = time.perf_counter() - t0
     print(f"{args.model}, nu = {args.nu:g}: {args.amplitudes} amplitudes, {args.n} x {args.n} grid, "

@@ -71,6 +71,7 @@ def attractor_basin(args, params, numerics, threads, ui: c.Reporter):
     if args.n < 5:
         raise c.CliError("--n", f"{args.n} is out of range: allowed [5, {c.N_MAX}] with --attractors")
 
+    from roll.mapping.attractor_basins import default_window  # noqa: PLC0415
     from roll.mapping.profiles import integrity_sweep  # noqa: PLC0415
     from roll.mapping.sampling import basin_grid  # noqa: PLC0415
 
@@ -79,7 +80,7 @@ def attractor_basin(args, params, numerics, threads, ui: c.Reporter):
     with ui.bar(total, "traj", "attractors") as bar:
         ds = integrity_sweep(params, "a", [params.a], args.n, args.periods, args.settle,
                              numerics=numerics, threads=threads,
-                             window=min(64, max(2, (args.periods + args.settle) // 4 + 1)),
+                             window=default_window(args.periods, args.settle),
                              check_doubling=not args.no_doubling, progress=bar.update)
     kinds = ds.attractor_kind.attrs["flag_meanings"].split()
     parts = []

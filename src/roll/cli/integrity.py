@@ -58,6 +58,7 @@ def run(args, ui: c.Reporter):
     c.check_memory(basin.memory(params, args.n, len(values), 64) * (1 + len(values) / 50),
                    "--n, --step")
 
+    from roll.mapping.attractor_basins import default_window  # noqa: PLC0415
     from roll.mapping.profiles import integrity_sweep  # noqa: PLC0415
     from roll.mapping.sampling import basin_grid  # noqa: PLC0415
 
@@ -65,7 +66,8 @@ def run(args, ui: c.Reporter):
     ui.compiling(basin.KERNELS)
     with ui.bar(total, "traj", "integrity") as bar:
         ds = integrity_sweep(params, args.over, values, args.n, args.periods, args.settle,
-                             args.radii, numerics, threads, window=min(64, max(2, (args.periods + args.settle) // 4 + 1)),
+                             args.radii, numerics, threads,
+                             window=default_window(args.periods, args.settle),
                              check_doubling=not args.no_doubling,
                              progress=bar.update)
     g = ds.gim.values

@@ -58,12 +58,19 @@ from roll.mapping.sampling import basin_grid
 from roll.params import Numerics, ParameterError, RollParams, check_periods, check_range
 
 __all__ = ["KINDS", "KIND_PERIODIC", "KIND_CHAOTIC", "KIND_UNSETTLED", "KIND_TRANSIENT", "Attractor",
-           "AttractorBasin", "find_attractors", "point_set_distance", "max_points"]
+           "AttractorBasin", "find_attractors", "default_window", "point_set_distance", "max_points"]
 
 KINDS = ("periodic", "chaotic", "unsettled", "transient")
 KIND_PERIODIC, KIND_CHAOTIC, KIND_UNSETTLED, KIND_TRANSIENT = 0, 1, 2, 3
 MAX_POINTS = 64  # points kept per attractor (a cycle of period <= 32, or a cloud sample)
 CLOUD_MERGE = 0.25  # two clouds of one kind closer than this x their spread are one attractor
+
+
+def default_window(periods: int, settle: int) -> int:
+    """The attractor window for a run of ``periods + settle`` periods when none is
+    given: its last quarter, between 2 and :data:`MAX_POINTS` samples (so the window
+    never reaches back into the transient at the start)."""
+    return min(MAX_POINTS, max(2, (periods + settle) // 4 + 1))
 
 
 def max_points() -> int:
