@@ -15,8 +15,7 @@ import xarray as xr
 from roll.io import var_attrs
 from roll.mapping.attractor_basins import (KIND_CHAOTIC, KIND_PERIODIC, KINDS, find_attractors,
                                            point_set_distance)
-from roll.mapping.integrity import global_integrity, integral_integrity
-from roll.mapping.profiles import attractor_lim, calm_lim
+from roll.mapping.profiles import attractor_measures
 from roll.params import Numerics, ParameterError, RollParams
 
 __all__ = ["run_length_study", "resolution_study", "dominant_attractor", "STUDIES"]
@@ -36,20 +35,8 @@ def dominant_attractor(basin) -> tuple[str, float, int]:
 
 
 def _measures(params, basin, radii):
-    safe = basin.safe
-    seeds = [np.column_stack([a.points[:, 0] - params.qi, a.points[:, 1]])
-             for a in basin.attractors if a.kind in BOUNDED and a.count > 0]
-    seeds_arr = np.concatenate(seeds) if seeds else None
-    iim = [integral_integrity(safe, basin.inside, basin.z0, basin.dz0, r, seeds=seeds_arr)
-           for r in radii]
-    calm = calm_lim(params, basin.z0, basin.dz0, basin.inside)
-    _, _, m = dominant_attractor(basin)
-    lim = np.nan
-    if m >= 0:
-        a = basin.attractors[m]
-        zp = np.column_stack([a.points[:, 0] - params.qi, a.points[:, 1]])
-        lim = attractor_lim(safe, basin.inside, basin.z0, basin.dz0, zp, calm)
-    return global_integrity(safe, basin.inside), iim, lim
+    m = attractor_measures(params, basin, radii)
+    return m["gim"], m["iim"], m["lim_main"]
 
 
 def _check_list(name, values, lo, hi):

@@ -37,7 +37,7 @@ from roll.mapping.integrity import (dover_cliff, global_integrity, integral_inte
 from roll.params import Numerics, ParameterError, RollParams, check_range
 from roll.physics import grazing_energy
 
-__all__ = ["integrity_sweep", "calm_lim", "attractor_lim"]
+__all__ = ["integrity_sweep", "calm_lim", "attractor_lim", "attractor_measures"]
 
 BOUNDED = (KIND_PERIODIC, KIND_CHAOTIC)
 
@@ -57,6 +57,39 @@ def calm_lim(params: RollParams, z0, dz0, inside) -> float:
     """LIM of the unforced upright equilibrium (q, q') = (0, 0) in the calm-water
     safe set (the grazing orbit's inside): the normalisation of LIM."""
     return float(local_integrity(inside, z0, dz0, np.array([[-params.qi, 0.0]]))[0])
+
+
+def attractor_measures(params: RollParams, basin, radii, lim0: float | None = None) -> dict:
+    """The integrity measures of one attractor-resolved basin
+    (:class:`roll.mapping.attractor_basins.AttractorBasin`), as the profiles and the
+    convergence studies both report them:
+
+    * ``gim``: the safe share of the inside grid points (GIM);
+    * ``iim``: IIM per opening radius in ``radii``, the compact part of the safe set
+      seeded by the stroboscopic points of every bounded attractor;
+    * ``lim``: per attractor its normalised LIM (:func:`attractor_lim`; NaN for
+      capsize and unresolved labels);
+    * ``lim_main``: the LIM of the bounded attractor with the largest basin (NaN
+      when no bounded attractor is reached from the grid).
+
+    ``lim0`` is the calm-water LIM (:func:`calm_lim`, computed when not given)."""
+    safe = basin.labels >= 0
+    z0, dz0, inside = basin.z0, basin.dz0, basin.inside
+    if lim0 is None:
+        lim0 = calm_lim(params, z0, dz0, inside)
+    lim = np.full(len(basin.attractors), np.nan)
+    seeds = []
+    for m, att in enumerate(basin.attractors):
+        if att.kind in BOUNDED:
+            zp = np.column_stack([att.points[:, 0] - params.qi, att.points[:, 1]])
+            lim[m] = attractor_lim(safe, inside, z0, dz0, zp, lim0)
+            seeds.append(zp)
+    seeds_arr = np.concatenate(seeds) if seeds else None
+    iim = np.array([integral_integrity(safe, inside, z0, dz0, float(r), seeds=seeds_arr)
+                    for r in np.asarray(radii, float).ravel()])
+    reached = [m for m, att in enumerate(basin.attractors) if att.kind in BOUNDED and att.count > 0]
+    return {"gim": global_integrity(safe, inside), "iim": iim, "lim": lim,
+            "lim_main": float(lim[reached[0]]) if reached else float("nan")}
 
 
 def integrity_sweep(params: RollParams, parameter: str, values, n: int, periods: int,
@@ -102,7 +135,7 @@ def integrity_sweep(params: RollParams, parameter: str, values, n: int, periods:
         g = np.where(lab >= 1, lut[np.clip(lab - 1, 0, len(s.ids))], lab)
         glabels[k] = g
         safe = lab >= 0
-        seeds = []
+        meas = attractor_measures(params, b, radii, lim0)
         for m, att in enumerate(b.attractors):
             gi = int(s.ids[m]) - 1
             kind[k, gi] = att.kind
@@ -110,20 +143,13 @@ def integrity_sweep(params: RollParams, parameter: str, values, n: int, periods:
             ipp[k, gi] = att.impacts_per_period
             lyap[k, gi] = att.lyapunov
             frac[k, gi] = att.count / max(n_inside, 1)
-            zp = np.column_stack([att.points[:, 0] - params.qi, att.points[:, 1]])
-            pts[k, gi, :len(zp)] = att.points[:P]
-            if att.kind in BOUNDED:
-                lim[k, gi] = attractor_lim(safe, inside, z0, dz0, zp, lim0)
-                seeds.append(zp)
-        seeds_arr = np.concatenate(seeds) if seeds else None
-        gim[k] = global_integrity(safe, inside)
+            pts[k, gi, :min(len(att.points), P)] = att.points[:P]
+            lim[k, gi] = meas["lim"][m]
+        gim[k] = meas["gim"]
         sf_h[k] = b.sf_horizon
-        for j, r in enumerate(radii):
-            iim[k, j] = integral_integrity(safe, inside, z0, dz0, float(r), seeds=seeds_arr)
+        iim[k] = meas["iim"]
         if_[k] = integrity_factor(safe, inside, z0, dz0)
-        bounded = [m for m, att in enumerate(b.attractors) if att.kind in BOUNDED and att.count > 0]
-        if bounded:
-            lim_main[k] = lim[k, int(s.ids[bounded[0]]) - 1]
+        lim_main[k] = meas["lim_main"]
         ue = uncertainty_exponent(safe, inside)
         alpha[k] = [ue["alpha"], *ue["ci"]]
         be = basin_entropy(np.where(inside, lab, -2), inside, box=entropy_box)
