@@ -1049,7 +1049,7 @@ claims:
       e: '1.0'
       nu: '1.2'
       a: '0.088'
-      target: period-1 with impact, k = 1, 1 impact per 1 T
+      target: period-1 with impact, k = 1, 1 impact per T
     column: found
   tolerance: 0
   tolerance_reason: the regime is found in the panel's seeded search of the grazing-orbit domain or it

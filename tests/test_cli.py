@@ -102,7 +102,7 @@ def test_classify_prints_regime(capsys):
     # unforced, at rest upright: the equilibrium, a period-1 point without impacts
     assert main(["classify", "--a", "0.0", "--q0", "0", "--dq0", "0", "--quiet",
                  "--classifier", "lyap_periods=64"] + TINY) == 0
-    assert "roll classify: period-1, 0 impacts per 1 T (" in capsys.readouterr().out
+    assert "roll classify: period-1, no impact (" in capsys.readouterr().out
     # thrown over: q' = 5 at q = 0.5 passes q_capsize = 1 within 0.2 time units
     assert main(["classify", "--a", "0.1", "--q0", "0.5", "--dq0", "5", "--quiet",
                  "--classifier", "lyap_periods=64"] + TINY) == 0

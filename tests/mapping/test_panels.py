@@ -45,7 +45,8 @@ def test_targets_are_checked_and_named():
                                                    "impacts_per_cycle": -1}
     assert target_text(P4) == "multi-periodic, k = 4, 2 impacts per 4 T"
     assert describe_regime(4, 4, 2) == "period-4, 2 impacts per 4 T"
-    assert describe_regime(1, 1, 0) == "period-1, 0 impacts per 1 T"
+    assert describe_regime(1, 1, 0) == "period-1, no impact"
+    assert describe_regime(1, 1, 1) == "period-1, 1 impact per T"
     with pytest.raises(ParameterError, match=r"search.regime = 'period4' is not one of"):
         check_target({"regime": "period4"})
     with pytest.raises(ParameterError, match=r"search.period = 300 is out of range: allowed"):

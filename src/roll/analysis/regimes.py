@@ -11,7 +11,7 @@ from collections.abc import Mapping
 from roll.params import ParameterError
 
 __all__ = ["REGIMES", "REGIME_IDS", "PERIODIC_REGIMES", "CLAIM_REGIMES", "regime_matches",
-           "check_target", "target_text", "describe_regime"]
+           "check_target", "target_text", "describe_regime", "impacts_text"]
 
 #: Regime codes (``flag_values``) and names (``flag_meanings``), in the thesis's
 #: legend vocabulary: period-one (no impact), period-one with impact, period-two,
@@ -88,6 +88,16 @@ def check_target(target: Mapping) -> dict:
     return {"regime": str(regime), "period": int(period), "impacts_per_cycle": int(ipc)}
 
 
+def impacts_text(impacts: int, period) -> str:
+    """``2 impacts per 4 T``, ``1 impact per T``, ``no impact``: the impacts of a
+    periodic regime over its period (``period`` an int or the letter "k")."""
+    i = int(impacts)
+    if i == 0:
+        return "no impact"
+    per = "T" if period == 1 else f"{period} T"
+    return f"{i} impact{'s' if i != 1 else ''} per {per}"
+
+
 def target_text(target: Mapping) -> str:
     """Words for a target, e.g. ``multi-periodic, k = 4, 2 impacts per 4 T``."""
     t = check_target(target)
@@ -95,15 +105,14 @@ def target_text(target: Mapping) -> str:
     if t["period"]:
         text += f", k = {t['period']}"
     if t["impacts_per_cycle"] >= 0:
-        i, k = t["impacts_per_cycle"], t["period"] or "k"
-        text += f", {i} impact{'s' if i != 1 else ''} per {k} T"
+        text += f", {impacts_text(t['impacts_per_cycle'], t['period'] or 'k')}"
     return text
 
 
 def describe_regime(regime: int, period: int, impacts_per_cycle: int) -> str:
-    """Words for a classification, e.g. ``period-4, 2 impacts per 4 T``."""
+    """Words for a classification, e.g. ``period-4, 2 impacts per 4 T``,
+    ``period-1, no impact``, ``period-1, 1 impact per T``."""
     name = REGIMES[int(regime)]
     if name in PERIODIC_REGIMES:
-        k, i = int(period), int(impacts_per_cycle)
-        return f"period-{k}, {i} impact{'s' if i != 1 else ''} per {k} T"
+        return f"period-{int(period)}, {impacts_text(impacts_per_cycle, int(period))}"
     return _WORDS[name]
