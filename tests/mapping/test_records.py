@@ -88,13 +88,14 @@ def test_chaotic_and_rollover_rows_say_what_they_are():
     assert int(ds["period"].values[0]) == start == 500
     assert F.regime_note(ds.attrs).startswith("chaotic, $\\lambda = 0.4")
     assert F.regime_note(ds.attrs).endswith("; 500 periods discarded")
-    # Fig. 4.9(a): capsizes in period 2; the record runs from the initial condition
+    # Fig. 4.9(a): capsizes at 2 T < t < 3 T, the third period; the record runs from
+    # the initial condition
     p = _params(a=0.104)
     ds = settled_record(p, p.qi + 0.65, -0.33, 60, N, SETTINGS)
     assert ds.attrs["regime_code"] == 0 and ds.attrs["capsize_period"] == 2
     assert ds.attrs["record_start_period"] == 0 and int(ds["capsized"].values) == 1
     assert math.floor(float(ds["capsize_time"].values) / p.period) == 2
-    assert F.regime_note(ds.attrs) == "rollover in period 2"
+    assert F.regime_note(ds.attrs) == "rollover in period 3"
 
 
 def test_a_run_that_never_settles_says_so():

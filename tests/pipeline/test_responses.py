@@ -241,7 +241,7 @@ def test_each_row_gets_its_window_from_its_settling_time():
       "transient_kind": "decay", "record_start_period": 500},
      r"chaotic, $\lambda = 0.43$; 500 periods discarded"),
     ({"regime": "rollover", "regime_code": 0, "capsize_period": 1234,
-      "record_start_period": 835}, "rollover in period 1,234"),
+      "record_start_period": 835}, "rollover in period 1,235"),  # 0-based 1234
     ({"regime": "unresolved", "regime_code": 7, "periods_classified": 3200},
      "not settled in 3,200 periods"),
 ])

@@ -56,6 +56,12 @@ def _thousands(n) -> str:
     return f"{int(n):,}"
 
 
+def _capsize_ordinal(attrs: Mapping) -> str:
+    """The forcing period in which the record capsized, counted from 1 (period k
+    runs from (k - 1) T to k T; ``capsize_period`` is the 0-based floor(t_c / T))."""
+    return _thousands(int(attrs["capsize_period"]) + 1)
+
+
 def regime_note(attrs: Mapping) -> str:
     """The line a row title shows of a settled record
     (:func:`roll.mapping.records.settled_record`): the regime the classifier found
@@ -66,7 +72,7 @@ def regime_note(attrs: Mapping) -> str:
         return ""
     name = REGIMES[int(attrs["regime_code"])]
     if name == "rollover":
-        return f"rollover in period {_thousands(attrs['capsize_period'])}"
+        return f"rollover in period {_capsize_ordinal(attrs)}"
     if name == "unresolved":
         return f"not settled in {_thousands(attrs['periods_classified'])} periods"
     regime = str(attrs["regime"])
@@ -145,7 +151,7 @@ def _record_note(attrs: Mapping) -> str:
     start, n = int(attrs["record_start_period"]), int(attrs["periods"])
     span = f"periods {_thousands(start)}-{_thousands(start + n)} drawn"
     if name == "rollover":
-        return f"rollover in period {_thousands(attrs['capsize_period'])}, {span}"
+        return f"rollover in period {_capsize_ordinal(attrs)} (counted from 1), {span}"
     if name == "unresolved":
         return (f"not settled in the {_thousands(attrs['periods_classified'])} periods "
                 f"classified, {span}")
