@@ -76,7 +76,7 @@ def basin_panels(panels: Sequence[dict], out, thesis_figure, caption, ncols=2):
                   extent=(z0[0] - dz, z0[-1] + dz, dz0[0] - dv, dz0[-1] + dv))
         _orbit(ax, p["qi"], p["c3"], p["c5"])
 
-    titles = [f"{style.thesis_text(p['title'])}, $S_f = {p['sf']:.3f}$" for p in panels]
+    titles = [f"{style.thesis_text(p['title'])}, $S_f {style.fraction_text(p['sf'])}$" for p in panels]
     return style.panel_figure(len(panels), draw, titles=titles,
                          xlabel=Z_LABEL, ylabel=DZ_LABEL, out=out, thesis_figure=thesis_figure,
                          caption=caption, ncols=ncols)
@@ -89,23 +89,27 @@ def sf_panels(panels: Sequence[dict], out, thesis_figure, caption, ncols=1):
     with a long-run twin (``"periods"`` and ``"long": {"a", "sf", "lo", "hi",
     "periods"}``) is drawn solid after its ``periods`` and dashed, same colour, after
     the twin's; the legend then names both run lengths.  Without twins each curve
-    gets the next colour and line style."""
+    gets the next colour and line style.  Every curve carries its own marker every
+    few points, offset per curve, so curves that coincide (Model 2 and R.K.) stay
+    distinguishable."""
     panels = list(panels)
     handles: dict = {}
     lengths: dict = {}
     twins = any("long" in c for p in panels for c in p["curves"])
 
-    def band(ax, c, color, ls, lw=1.2, alpha=1.0, label=None):
+    def band(ax, c, color, ls, lw=1.2, alpha=1.0, label=None, marks=None):
         ax.fill_between(c["a"], c["lo"], c["hi"], color=color, alpha=0.2 * alpha, lw=0)
         (h,) = ax.plot(c["a"], c["sf"], color=color, linestyle=ls, lw=lw, alpha=alpha,
-                       label=label)
+                       label=label, **(marks or {}))
         return h
 
     def draw(ax, i):
         for j, c in enumerate(panels[i]["curves"]):
             st = style.series_style(j)
             ls = "-" if twins else st["linestyle"]
-            handles.setdefault(c["label"], band(ax, c, st["color"], ls, label=c["label"]))
+            marks = style.marked_series_style(j, len(c["a"]))
+            handles.setdefault(c["label"], band(ax, c, st["color"], ls, label=c["label"],
+                                                marks=marks))
             if twins:
                 lengths.setdefault(("-", c["periods"]), None)
             if "long" in c:

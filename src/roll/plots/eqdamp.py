@@ -158,13 +158,14 @@ def overlay_figure(ds: xr.Dataset, out, thesis_figure: str, caption: str,
 
 
 def percent_text(fraction: float) -> str:
-    """A relative error as a percentage, two significant digits, in math text:
-    0.0123 -> "1.2 %", 94.4 -> "$9.4 \\times 10^{3}$ %", NaN -> "n/a"."""
+    """A relative error as a percentage, two significant digits, always in math text
+    (one typeface for every value of a footer): 0.0123 -> "$1.2$ %", 0.68 ->
+    "$68$ %", 94.4 -> "$9.4 \\times 10^{3}$ %", NaN -> "n/a"."""
     x = 100.0 * float(fraction)
     if not np.isfinite(x):
         return "n/a"
     if x == 0.0 or 0.01 <= abs(x) < 1000.0:
-        return f"{x:.2g} %"
+        return f"${x:.2g}$ %"
     exp = int(np.floor(np.log10(abs(x))))
     mant = x / 10.0 ** exp
     if round(abs(mant), 1) >= 10.0:
@@ -179,10 +180,10 @@ def _error_text(ds: xr.Dataset, names: Sequence[str]) -> str:
             continue
         row = ds.sel(series=s)
         rows.append(
-            f"{SHORT.get(s, s)}: RMS {percent_text(row['error_rms_whole'])} "
-            f"(steady {percent_text(row['error_rms_steady'])}), "
-            f"eq. (4.34): {percent_text(row['error_printed_whole'])} "
-            f"(steady {percent_text(row['error_printed_steady'])})")
+            f"{SHORT.get(s, s)}: relative RMS {percent_text(row['error_rms_whole'])} "
+            f"(steady state {percent_text(row['error_rms_steady'])}); "
+            f"eq. (4.34) as printed {percent_text(row['error_printed_whole'])} "
+            f"(steady state {percent_text(row['error_printed_steady'])})")
     return "\n".join(rows)
 
 

@@ -13,6 +13,8 @@ from collections.abc import Sequence
 
 import numpy as np
 import xarray as xr
+from matplotlib.patches import Patch
+from matplotlib.ticker import MaxNLocator
 
 from roll.analysis.spectra import amplitude_spectrum
 from roll.experiment.model import DEFAULT_READING, restitution_law
@@ -124,6 +126,8 @@ def time_history_figure(ds: xr.Dataset, out, thesis: str, caption: str, show_s=N
         _barrier(ax, ds, i)
         if t.size:
             ax.set_xlim(t[0], t[-1])
+        # whole seconds on the time axis, few enough to read in a half-page panel
+        ax.xaxis.set_major_locator(MaxNLocator(nbins=5, steps=[1, 2, 5, 10], integer=True))
 
     return _panels(len(cases), draw, [case_title(ds, i) for i in cases], "time t (s)",
                    r"roll $\phi$ (deg)", out, thesis, caption, ncols,
@@ -266,10 +270,17 @@ def sticking_figure(ds: xr.Dataset, case: int, out, thesis: str, caption: str,
     for k, j in enumerate(np.nonzero(shown)[0]):
         ax.plot([s0[j], s1[j]], [sa[j], sa[j]], [0.0, 0.0], color=style.CYCLE[1], linewidth=3,
                 marker="o", markersize=3, label="at rest" if k == 0 else None)
+    extra = []
     if math.isfinite(b):
+        # the barrier is the plane phi = phi_i of the (t, phi, phi') space: drawn as a
+        # translucent wall over the window and the rates shown, where the jumps land
         tb = t[keep]
-        ax.plot(tb, np.full(tb.size, b), np.zeros(tb.size), color=style.REFERENCE_COLOUR,
-                linestyle="--", linewidth=0.8, label="barrier")
+        finite = dphi[np.isfinite(dphi)]
+        tg, zg = np.meshgrid([tb[0], tb[-1]], [finite.min(), finite.max()])
+        ax.plot_surface(tg, np.full_like(tg, b), zg, color=style.REFERENCE_COLOUR, alpha=0.18,
+                        linewidth=0, shade=False)
+        extra.append(Patch(facecolor=style.REFERENCE_COLOUR, alpha=0.35,
+                           label=rf"barrier plane $\phi = \phi_i$ = {b:g}$^\circ$"))
         if hit.any():
             ax.plot(ti[hit], np.full(hit.sum(), b), pre, linestyle="none", marker="v",
                     markersize=4, color=style.CYCLE[2], label=r"impact (at $\dot\phi_-$)")
@@ -288,7 +299,8 @@ def sticking_figure(ds: xr.Dataset, case: int, out, thesis: str, caption: str,
                      rf"($|\dot\phi_-|$ = {v:.2f} rad/s)")
     else:
         ax.set_title(f"{head}\nno rest and no impact in the steady window")
-    ax.legend(loc="upper left")
+    handles, labels = ax.get_legend_handles_labels()
+    ax.legend(handles + extra, labels + [h.get_label() for h in extra], loc="upper left")
     return style.save(fig, out, thesis, caption)
 
 

@@ -189,9 +189,10 @@ def profile_figure(datasets: Sequence[xr.Dataset], entry: Mapping, out, thesis_f
     top = 1.06 + 0.035 * len(datasets)
     axes[0].set_ylim(-0.03, max(1.05, top))
     axes[1].set_ylim(bottom=-0.03)
+    pad = 0.015 * (span[1] - span[0])  # markers at the ends of the range stay whole
     for i, ax in enumerate(axes):
         if span[1] > span[0]:
-            ax.set_xlim(*span)
+            ax.set_xlim(span[0] - pad, span[1] + pad)
         _title(ax, titles[i], i, 3)
         ax.set_xlabel(PARAM_LABEL[name])
         ax.set_ylabel(ylabels[i])
@@ -388,7 +389,7 @@ def basins_figure(datasets: Sequence[xr.Dataset], entry: Mapping, out, thesis_fi
                         mfc=attractor_colour(int(g)), mec="black", mew=0.6)
                 seen[int(g)] = None
         sf = float(ds["sf_horizon"].values[k])
-        _title(ax, f"${PARAM_SYMBOL[name]} = {x[k]:g}$, $S_f = {sf:.3f}$", i, len(index))
+        _title(ax, f"${PARAM_SYMBOL[name]} = {x[k]:g}$, $S_f {style.fraction_text(sf)}$", i, len(index))
         ax.set_xlabel(Z_LABEL)
         ax.set_ylabel(DZ_LABEL)
     for axis in "xy":  # one view for every panel: the union of their extents

@@ -227,6 +227,7 @@ def draw_poincare(ax, ds: xr.Dataset, t_window=None) -> None:
     ok = np.isfinite(q) & np.isfinite(dq)
     ax.plot(q[ok], dq[ok], linestyle="none", marker="o", markersize=1.5,
             markeredgewidth=0, color=style.CYCLE[0])
+    ax.margins(x=0.08, y=0.1)  # the extreme points of a few-point map clear the frame
     _barrier_line(ax, ds, "v")
     style.fixed_span(ax, "x", q[ok])
     style.fixed_span(ax, "y", dq[ok])
@@ -369,7 +370,9 @@ def overlay_panels(groups, group_labels, series_labels, out, thesis_figure: str,
         Write each text as a second title line instead of a box on the data.
 
     Series differ in colour *and* line style so they stay distinct in
-    greyscale.  Returns the written path.
+    greyscale; the first is drawn widest and each later one narrower on top
+    (:func:`roll.plots.style.stacked_series_style`), so models that agree to
+    plotting accuracy all stay visible.  Returns the written path.
     """
     groups = [list(g) for g in groups]
     variables = list(variables)
@@ -386,7 +389,7 @@ def overlay_panels(groups, group_labels, series_labels, out, thesis_figure: str,
         group, var = groups[i // ncols], variables[i % ncols]
         for j, ds in enumerate(group):
             x, y = _xy(ds, var, t_window)
-            (line,) = ax.plot(x, y, linewidth=0.9, **style.series_style(j))
+            (line,) = ax.plot(x, y, **style.stacked_series_style(j, len(group)))
             if i == 0:
                 handles.append(line)
         if var in ("q", "q_strobe"):

@@ -40,12 +40,18 @@ __all__ = [
     "OKABE_ITO",
     "CYCLE",
     "LINESTYLES",
+    "SERIES_MARKERS",
     "FIG_WIDTH_IN",
     "DPI",
     "apply",
     "series_style",
+    "stacked_series_style",
+    "marked_series_style",
     "panel_grid",
+    "fraction_text",
     "panel_label",
+    "unify_panel_tags",
+    "TAG_GID",
     "corner_text",
     "thesis_text",
     "fit_title",
@@ -76,6 +82,10 @@ CYCLE: list[str] = [
 #: in greyscale print.
 LINESTYLES: list = ["-", "--", "-.", ":", (0, (5, 1)), (0, (3, 1, 1, 1, 1, 1)),
                     (0, (1, 1)), (0, (6, 2, 1, 2))]
+
+#: Marker shapes paired with :data:`CYCLE` for curves that may lie on each other
+#: (models that agree): each curve marks every few points, offset per curve.
+SERIES_MARKERS: list[str] = ["o", "s", "^", "v", "D", "P", "X", "*"]
 
 #: Text width of a US-letter thesis / journal page, inches.
 FIG_WIDTH_IN = 6.5
@@ -128,6 +138,39 @@ def series_style(i: int) -> dict:
     return {"color": CYCLE[i % len(CYCLE)], "linestyle": LINESTYLES[i % len(LINESTYLES)]}
 
 
+def stacked_series_style(i: int, n: int, base_width: float = 0.9) -> dict:
+    """Style of the ``i``-th of ``n`` series that may coincide (models that agree to
+    1e-12): :func:`series_style`, the first series drawn widest and each later one
+    narrower and on top, so a series hidden under another still shows as a coloured
+    edge."""
+    widen = 1.1 * (n - 1 - i) / max(n - 1, 1)
+    return {**series_style(i), "linewidth": base_width + widen, "zorder": 2 + i}
+
+
+def marked_series_style(i: int, n_points: int, marks: int = 8) -> dict:
+    """Marker keywords of the ``i``-th curve of ``n_points`` points that may lie on
+    another: about ``marks`` markers of :data:`SERIES_MARKERS`, offset per curve so
+    coinciding curves show each other's marks."""
+    step = max(n_points // marks, 1)
+    return {"marker": SERIES_MARKERS[i % len(SERIES_MARKERS)], "markersize": 3.2,
+            "markevery": ((i * max(step // 4, 1)) % step, step)}
+
+
+def fraction_text(x: float, digits: int = 3) -> str:
+    """``= 0.412``: a fraction in [0, 1] with its relation, for a math-mode title,
+    to ``digits`` decimals, that never rounds a value strictly between 0 and 1 to 0
+    or 1: 0.9996 reads ``> 0.999`` and 0.0004 ``< 0.001`` (an S_f of 1 must mean
+    that nothing capsized)."""
+    x = float(x)
+    step = 10.0 ** -digits
+    if 0.0 < x < 1.0:
+        if round(x, digits) >= 1.0:
+            return f"> {1.0 - step:.{digits}f}"
+        if round(x, digits) <= 0.0:
+            return f"< {step:.{digits}f}"
+    return f"= {x:.{digits}f}"
+
+
 def panel_grid(n_panels: int, ncols: int = 2, *, width: float = FIG_WIDTH_IN,
                panel_aspect: float = 0.62) -> tuple[Figure, list]:
     """Page-width figure holding ``n_panels`` axes in rows of ``ncols``.
@@ -178,7 +221,30 @@ def panel_label(ax, letter: str | int) -> None:
         letter = chr(ord("a") + letter)
     ax.annotate(f"({letter})", xy=(0.0, 1.0), xycoords="axes fraction",
                 xytext=(0.0, 3.0), textcoords="offset points", ha="left", va="bottom",
-                fontweight="bold", annotation_clip=False)
+                fontweight="bold", annotation_clip=False, gid=TAG_GID)
+
+
+#: gid of the corner tags :func:`panel_label` writes (found again by
+#: :func:`unify_panel_tags`).
+TAG_GID = "roll-panel-tag"
+_INLINE_TAG = re.compile(r"^\([a-z]\) ")
+
+
+def unify_panel_tags(fig: Figure) -> None:
+    """One tag placement per figure: when some panel carries its "(b)" at the start
+    of its title (:func:`title_panel`, a title too wide for a corner tag) and others
+    a bold corner tag, the corner tags move into their titles too, so every panel of
+    the figure is tagged the same way.  :func:`save` calls it."""
+    axes = fig.get_axes()
+    if not any(_INLINE_TAG.match(ax.get_title()) for ax in axes):
+        return
+    for ax in axes:
+        for child in list(ax.texts):
+            if child.get_gid() == TAG_GID:
+                tag = child.get_text()
+                child.remove()
+                fit_title(ax, f"{tag} {ax.get_title()}".rstrip(),
+                          fontsize=ax.title.get_fontsize())
 
 
 def corner_text(ax, text: str, corner: str) -> None:
@@ -388,6 +454,7 @@ def save(fig: Figure, path: str | os.PathLike, thesis_figure: str, caption: str)
     path = Path(path)
     fmt = path.suffix.lstrip(".").lower() or "png"
     try:
+        unify_panel_tags(fig)
         metadata = _metadata(fmt, str(thesis_figure), str(caption))
         problems = [f"{path}: {p}" for p in check_figure(fig, dpi=DPI)]
         if problems and os.environ.get(CHECK_ENV) == "1":
