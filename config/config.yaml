@@ -479,10 +479,11 @@ eqdamp:
 
 # --- Bifurcation diagrams with regime classification (thesis Figs. 3.10, 3.16, 3.22,
 # 3.25, 4.12, 4.14, 4.16, 4.23, 4.26, 4.29) and results/tables/regimes.csv (every
-# regime thesis sections 3.4.1, 4.2.2, 4.3.2 name in words, checked). Coarse here
-# (steps of 0.005 in a, 8 initial conditions, settling up to 2000 periods) to fit the
-# runtime budget; config/paper.yaml has the issue's a-step 0.002 and 32 initial
-# conditions. Keys and defaults: workflow/schemas/config.schema.yaml (bifurcation).
+# regime thesis sections 3.4.1, 4.2.2, 4.3.2 name in words, checked). Default: steps
+# of 0.004 in a (the thesis's threshold resolution; 0.025 in nu), 32 initial
+# conditions, settling up to 2000 periods; config/paper.yaml has a-step 0.002 (nu-step
+# 0.01) and settling up to 3000 periods. Keys and defaults:
+# workflow/schemas/config.schema.yaml (bifurcation).
 bifurcation:
   n_ic: 32                  # initial conditions per value (seeded Halton sample of the grazing orbit)
   seed: 0
