@@ -1,5 +1,5 @@
 """Opt-in SLURM integration test (issue 8): the smoke workflow run through the
-Snakemake SLURM executor with ``workflow/profiles/slurm`` on a one-node cluster on
+Snakemake SLURM executor with ``profiles/slurm`` on a one-node cluster on
 localhost must reproduce the datasets of the local smoke run exactly.
 
 Deselected by default (marker ``slurm``).  Run it, as root on Debian/Ubuntu, with::
@@ -121,7 +121,7 @@ def test_smoke_workflow_through_slurm_matches_local_run(slurm_cluster, monkeypat
     for key in ("SLURM_CONF", "ROLL_SLURM_PARTITION"):
         monkeypatch.setenv(key, slurm_cluster[key])
     work = copy_repo(scratch / "slurm")
-    args = ("--workflow-profile", "workflow/profiles/slurm", *SMOKE,
+    args = ("--workflow-profile", "profiles/slurm", *SMOKE,
             # sacct explicitly (the plugin's default when sacct exists); a short first
             # wait before status checks keeps the test's wall time down.
             "--slurm-status-command", "sacct",

@@ -110,7 +110,7 @@ def test_slurm_profile_asks_for_as_many_cpus_as_threads():
     cpus_per_task resource is set, which then wins; so the profile must set none
     (or the same number as set-threads), or a multi-threaded job would get fewer
     CPUs than the numba threads it starts."""
-    prof = yaml.safe_load((ROOT / "workflow/profiles/slurm/config.yaml").read_text())
+    prof = yaml.safe_load((ROOT / "profiles/slurm/config.yaml").read_text())
     assert "cpus_per_task" not in prof.get("default-resources", {})
     threads = prof.get("set-threads", {})
     for rule, res in prof.get("set-resources", {}).items():
@@ -144,10 +144,13 @@ def test_numba_kernels_imports_only_what_its_users_import(repo):
         assert lib <= inputs[rule], (rule, sorted(lib - inputs[rule]))
 
 
-def test_workflow_profile_is_valid(repo):
-    res = snakemake(repo, "--workflow-profile", "workflow/profiles/default", "-n")
+def test_workflow_profile_is_valid_and_read_by_itself(repo):
+    """profiles/default sits beside the Snakefile, so a plain `snakemake` reads it."""
+    res = snakemake(repo, "-n")
     assert res.returncode == 0, output(res)
-    assert "Using workflow specific profile" in output(res)
+    assert "Using workflow specific profile profiles/default" in output(res)
+    prof = yaml.safe_load((ROOT / "profiles/default/config.yaml").read_text())
+    assert prof["scheduler"] == "greedy" and prof["cores"] == 2
 
 
 # --------------------------------------------------------------------------- #

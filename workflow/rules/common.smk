@@ -162,8 +162,16 @@ def _module_file(name):
     return None
 
 
+@functools.cache
 def _imported_names(path, module):
-    """Every dotted name an ``import`` in ``path`` may load (module = its own name).
+    """Every dotted name an ``import`` in ``path`` may load (module = its own name),
+    as a tuple; each file is parsed once per Snakemake run (the ~40 scripts share
+    most of their modules: parsing them per script cost 8 s of every invocation)."""
+    return tuple(_import_names_of(path, module))
+
+
+def _import_names_of(path, module):
+    """Generator behind :func:`_imported_names`.
 
     ``from a.b import c`` yields "a.b" and "a.b.c" (c may be a submodule);
     relative imports are resolved against ``module``.  Imports inside functions

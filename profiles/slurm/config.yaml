@@ -1,4 +1,4 @@
-# SLURM profile: `snakemake --workflow-profile workflow/profiles/slurm all`
+# SLURM profile: `snakemake --workflow-profile profiles/slurm all`
 # (needs `pip install -c constraints.txt -e '.[slurm]'`; the plugin queries job
 # states with sacct, so the cluster needs accounting - slurmdbd).
 # Sweeps are split into chunks by config (basins.sf.chunks, basins.map.chunks):
