@@ -22,6 +22,15 @@ the same process and sitting, and the ratio C time / lanes time is printed (1.0:
 as fast as the C loop); for every model the ratio of its lane rate to elastic's and
 the 2-thread speed-up are printed beside it.  The C loop is not part of roll: it is
 loaded from where it lies, never copied.
+
+    python -m roll.bench [--sea-sigma 0.0707] [--sea-components 256] [--sea-chunk 256]
+
+Irregular sea (issue 20): for each model the lane kernel (one thread) under a JONSWAP
+sea (nu_p = nu = 0.88, gamma = 3.3, sigma_F = a / sqrt 2 by default: the variance of
+the harmonic a sin(nu tau)) on the same initial conditions, beside the harmonic lane
+kernel run in the same chunks of trajectories (the sea's tables are built per chunk,
+outside the timer, to bound memory); the ratio of their RK4 steps/s is printed
+(target >= 0.5).  ``--sea-chunk 0`` skips it.
 """
 from __future__ import annotations
 
@@ -34,7 +43,9 @@ from pathlib import Path
 
 import numpy as np
 
+from roll.excitation.spectrum import ForcingSpectrum
 from roll.integrate.batch import DEFAULT_LANE_WIDTH, run_batch
+from roll.integrate.forced import ForcedExcitation, forced_batch
 from roll.mapping.sampling import basin_grid
 from roll.params import MODELS, Numerics, RollParams
 from roll.models import restitution
@@ -117,6 +128,44 @@ def c_reference(limit, z0, w0, periods: int, repeat: int) -> float:
                for _ in range(max(1, repeat)))
 
 
+def sea_against_harmonic(P: RollParams, q0, dq0, periods: int, num: Numerics, lane_width: int,
+                         sigma: float, n_components: int, chunk: int, repeat: int) -> dict:
+    """Lane kernel, one thread, under a JONSWAP sea and under a sin(nu tau) on the same
+    initial conditions, in the same chunks (best of ``repeat`` per chunk): steps/s of
+    each, their ratio, capsized fractions and the seconds spent building tables."""
+    sea = ForcingSpectrum("jonswap", nu_p=P.nu, sigma_f=sigma, gamma=3.3)
+    N = num.effective_steps(P)
+    warm = ForcedExcitation.from_sea(sea, 2026, 8, P, 2, num, n_components)  # load the cache
+    forced_batch(P, q0[:8], dq0[:8], warm, 2, num, 1, lane_width=lane_width)
+    t_sea = t_harm = t_tab = 0.0
+    steps_sea = steps_harm = 0.0
+    cap_sea = cap_harm = 0
+    for s in range(0, len(q0), chunk):
+        idx = np.arange(s, min(s + chunk, len(q0)))
+        t0 = time.perf_counter()
+        fe = ForcedExcitation.from_sea(sea, 2026, idx, P, periods, num, n_components)
+        t_tab += time.perf_counter() - t0
+        best_s = best_h = np.inf
+        for _ in range(max(1, repeat)):
+            t0 = time.perf_counter()
+            rs = forced_batch(P, q0[idx], dq0[idx], fe, periods, num, 1, lane_width=lane_width)
+            best_s = min(best_s, time.perf_counter() - t0)
+            t0 = time.perf_counter()
+            rh = run_batch(P, q0[idx], dq0[idx], periods, num, 1, kernel="lanes",
+                           lane_width=lane_width)
+            best_h = min(best_h, time.perf_counter() - t0)
+        t_sea += best_s
+        t_harm += best_h
+        steps_sea += _steps(rs, P, N, periods)
+        steps_harm += _steps(rh, P, N, periods)
+        cap_sea += int(rs.capsized.sum())
+        cap_harm += int(rh.capsized.sum())
+    return {"sea": steps_sea / t_sea, "harmonic": steps_harm / t_harm,
+            "ratio": (steps_sea / t_sea) / (steps_harm / t_harm),
+            "capsized_sea": cap_sea / len(q0), "capsized_harmonic": cap_harm / len(q0),
+            "table_seconds": t_tab}
+
+
 def main(argv=None) -> int:
     """Run the benchmark (command line in ``argv``); prints, returns 0."""
     ap = argparse.ArgumentParser(prog="python -m roll.bench", description=__doc__.split("\n\n")[0])
@@ -131,6 +180,12 @@ def main(argv=None) -> int:
     ap.add_argument("--limit", default=os.environ.get("ROLL_BENCH_LIMIT", str(DEFAULT_LIMIT)),
                     help="the C reference limit.py of the performance issue (default: "
                          "../shared/bench/limit.py beside the repository)")
+    ap.add_argument("--sea-sigma", type=float, default=None,
+                    help="sigma_F of the irregular-sea comparison (default a / sqrt 2)")
+    ap.add_argument("--sea-components", type=int, default=256,
+                    help="components K of the sea (default 256)")
+    ap.add_argument("--sea-chunk", type=int, default=256,
+                    help="trajectories per chunk of the sea comparison (0: skip it)")
     args = ap.parse_args(argv)
     limit, why = load_limit(args.limit)
     elastic_rate = None
@@ -182,6 +237,16 @@ def main(argv=None) -> int:
                       f"{t_l:.3f} s: ratio C/lanes = {t_c / t_l:.2f} (target >= 0.8)")
         elif elastic_rate is not None:
             print(f"  lanes rate / elastic's: {one / elastic_rate:.2f} (target >= 0.8)")
+        if args.sea_chunk > 0:
+            sigma = args.sea_sigma if args.sea_sigma is not None else P.a / np.sqrt(2.0)
+            sv = sea_against_harmonic(P, q0, dq0, args.periods, num, lw, sigma,
+                                      args.sea_components, args.sea_chunk, args.repeat)
+            print(f"  irregular sea (JONSWAP nu_p = {P.nu}, gamma 3.3, sigma_F = {sigma:.4f}, "
+                  f"K = {args.sea_components}), lanes 1 thread: {sv['sea']:12.3e} RK4 steps/s "
+                  f"against harmonic {sv['harmonic']:12.3e} in the same chunks: ratio "
+                  f"{sv['ratio']:.2f} (target >= 0.5); capsized {sv['capsized_sea']:.3f} "
+                  f"(harmonic {sv['capsized_harmonic']:.3f}); tables built in "
+                  f"{sv['table_seconds']:.1f} s (not timed)")
         if args.scipy:
             k = min(args.scipy, len(q0))
             idx = np.linspace(0, len(q0) - 1, k).astype(int)

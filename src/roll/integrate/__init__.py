@@ -5,10 +5,13 @@ Modules
 * :mod:`~roll.integrate.rk4`: the forcing-aligned grid (sine table) and one RK4 step.
 * :mod:`~roll.integrate.events`: THE event machinery (Brent root finder, cubic Hermite
   grazing test, surface values at step ends, ``LOCATE_FTOL``, ``MAX_BRENT_ITER``).
+* :mod:`~roll.integrate.forcing`: the forcing source (harmonic sine table, or a
+  per-trajectory table, its exact in-step sum and ice arrivals), chosen at compile time.
 * :mod:`~roll.integrate.kernel`: the scalar stepper (one trajectory).
 * :mod:`~roll.integrate.lanes`: the lockstep lane kernel (many trajectories, SIMD),
   bit-identical to the scalar stepper.
 * :mod:`~roll.integrate.batch`: many initial conditions over threads.
+* :mod:`~roll.integrate.forced`: many initial conditions, each under its own F(tau).
 * :mod:`~roll.integrate.trajectory`: one trajectory to a dataset.
 
 The stepper contract

@@ -40,7 +40,8 @@ from numba import njit
 
 from roll import models as M
 from roll.integrate.events import XTOL, brent, grazing_bracket, point_inside, surface_values
-from roll.integrate.rk4 import rk4, sin_at
+from roll.integrate.forcing import arrivals_in_step, forcing_value, grid_index, kicked
+from roll.integrate.rk4 import rk4
 from roll.models.common import restoring
 from roll.params import P_A, P_NU, P_QI, P_R, P_VSTICK
 
@@ -55,11 +56,12 @@ D_Q, D_DQ, D_X0, D_X1, D_MODE = range(5)
 def switching_after(theta, args):
     """The function :func:`~roll.integrate.events.brent` zeroes for a crossing: the
     switching function g = c0 x0 + c1 x1 + c2 after an RK4 substep of length theta.
-    ``args`` = (model, mode, x0, x1, k10, k11, c0, c1, c2, n_mod, off, h, p)."""
-    model, mode, x0, x1, k10, k11, c0, c1, c2, n_mod, off, h, p = args
+    ``args`` = (model, mode, x0, x1, k10, k11, c0, c1, c2, n_mod, off, h, p, comp)
+    (``comp``: the forcing source, :mod:`roll.integrate.forcing`)."""
+    model, mode, x0, x1, k10, k11, c0, c1, c2, n_mod, off, h, p, comp = args
     nu = p[P_NU]
-    s2 = sin_at(n_mod, off + 0.5 * theta, h, nu)
-    s3 = sin_at(n_mod, off + theta, h, nu)
+    s2 = forcing_value(comp, n_mod, off + 0.5 * theta, h, nu)
+    s3 = forcing_value(comp, n_mod, off + theta, h, nu)
     y0, y1 = rk4(model, mode, x0, x1, theta, k10, k11, s2, s3, p)
     return c0 * y0 + c1 * y1 + c2
 
@@ -67,9 +69,10 @@ def switching_after(theta, args):
 @njit(cache=True)
 def pressing_at(theta, args):
     """The function zeroed for a release from the barrier: the net moment at rest
-    on the barrier at offset off + theta.  ``args`` = (n_mod, off, h, p)."""
-    n_mod, off, h, p = args
-    return -restoring(p[P_QI], p) + p[P_A] * sin_at(n_mod, off + theta, h, p[P_NU])
+    on the barrier at offset off + theta.  ``args`` = (n_mod, off, h, p, comp)."""
+    n_mod, off, h, p, comp = args
+    return -restoring(p[P_QI], p) + p[P_A] * forcing_value(comp, n_mod, off + theta, h,
+                                                           p[P_NU])
 
 
 # integer and float per-trajectory state vectors used by advance_step
@@ -101,11 +104,16 @@ def init_state(model, p, mode, x0, x1, table, ist, fst):
 
 
 @njit(cache=True)
-def advance_step(model, p, n, N, table, ist, fst, imp_t, imp_pre, imp_post, max_events):
+def advance_step(model, p, n, N, table, ist, fst, imp_t, imp_pre, imp_post, max_events,
+                 comp=None):
     """Advance one trajectory over grid step n -> n + 1, with every event inside.
 
     ``ist``/``fst`` hold (mode, stuck, n_impacts, n_sticks, n_events, status) and
     (x0, x1, first RK stage at x, stuck time, tau_end); they are updated in place.
+    ``table``/``comp``: the forcing source (:mod:`roll.integrate.forcing`): the
+    one-period sine table and None (harmonic), or the trajectory's forcing table
+    row (2 n_steps + 1 values) and (nu_k, amp_k, phase_k, ice times t_m, ice J_m),
+    each ice arrival a forced event inside its step.
     """
     h = 2.0 * math.pi / p[P_NU] / N
     nu = p[P_NU]
@@ -120,39 +128,63 @@ def advance_step(model, p, n, N, table, ist, fst, imp_t, imp_pre, imp_post, max_
     x1 = fst[F_X1]
     k10 = fst[F_K0]
     k11 = fst[F_K1]
-    n_mod = n % N
-    j = 2 * n_mod
+    n_mod, j, j_end = grid_index(n, table.shape[0])
     s_mid_grid = table[j + 1]
-    s_end = table[(j + 2) % (2 * N)]
+    s_end = table[j_end]
     off = 0.0
+    ia = 0  # ice arrivals of this step: [ia, ia_end) (forced runs)
+    ia_end = 0
+    if comp is not None:
+        ia, ia_end = arrivals_in_step(comp[3], n_mod, h)
     ev_this_step = 0
     status = STATUS_OK
     while off < h:
         if stuck:
             # stay on the barrier until the net moment at rest turns positive
             f_end = -restoring(p[P_QI], p) + p[P_A] * s_end
-            f_mid = -restoring(p[P_QI], p) + p[P_A] * sin_at(n_mod, 0.5 * (off + h), h, nu)
-            if f_end < 0.0 and f_mid < 0.0:
+            f_mid = -restoring(p[P_QI], p) + p[P_A] * forcing_value(comp, n_mod,
+                                                                   0.5 * (off + h), h, nu)
+            stays = f_end < 0.0 and f_mid < 0.0
+            t_rel = h
+            if not stays:
+                if f_mid >= 0.0 and f_end < 0.0:
+                    hi = 0.5 * (off + h)
+                    fhi = f_mid
+                else:
+                    hi = h
+                    fhi = f_end
+                f_off = -restoring(p[P_QI], p) + p[P_A] * forcing_value(comp, n_mod, off, h,
+                                                                       nu)
+                if f_off >= 0.0:
+                    t_rel = off
+                else:
+                    t_rel = off + brent(pressing_at, (n_mod, off, h, p, comp), 0.0, f_off,
+                                        hi - off, fhi, XTOL)
+            kick = 0.0
+            if comp is not None:
+                # ice while stuck: the first impulse away from the barrier releases
+                while ia < ia_end:
+                    ta = min(comp[3][ia] - n_mod * h, h)
+                    if ta >= t_rel:
+                        break
+                    ia += 1
+                    if comp[4][ia - 1] > 0.0 and ta >= off:
+                        kick = comp[4][ia - 1]
+                        t_rel = ta
+                        stays = False
+                        break
+            if stays:
                 fst[F_STUCKT] += h - off
                 off = h
                 break
-            if f_mid >= 0.0 and f_end < 0.0:
-                hi = 0.5 * (off + h)
-                fhi = f_mid
-            else:
-                hi = h
-                fhi = f_end
-            f_off = -restoring(p[P_QI], p) + p[P_A] * sin_at(n_mod, off, h, nu)
-            if f_off >= 0.0:
-                t_rel = off
-            else:
-                t_rel = off + brent(pressing_at, (n_mod, off, h, p), 0.0, f_off, hi - off,
-                                    fhi, XTOL)
             fst[F_STUCKT] += t_rel - off
             off = t_rel
             stuck = False
             mode, x0, x1 = M.stick_state(model, p)
-            sv = sin_at(n_mod, off, h, nu)
+            sv = forcing_value(comp, n_mod, off, h, nu)
+            if comp is not None:
+                if kick != 0.0:
+                    mode, x0, x1 = kicked(model, mode, x0, x1, kick, sv, p)
             k10, k11 = M.rhs(model, mode, x0, x1, sv, p)
             if off >= h:
                 break
@@ -160,7 +192,7 @@ def advance_step(model, p, n, N, table, ist, fst, imp_t, imp_pre, imp_post, max_
         if off == 0.0:
             s2 = s_mid_grid
         else:
-            s2 = sin_at(n_mod, off + 0.5 * H, h, nu)
+            s2 = forcing_value(comp, n_mod, off + 0.5 * H, h, nu)
         y0, y1 = rk4(model, mode, x0, x1, H, k10, k11, s2, s_end, p)
         e0, e1 = M.rhs(model, mode, y0, y1, s_end, p)
         # find the earliest crossing among the switching surfaces and capsize
@@ -169,7 +201,7 @@ def advance_step(model, p, n, N, table, ist, fst, imp_t, imp_pre, imp_post, max_
         for k in range(ns + 1):
             c0, c1, c2, g0, g1, d0, d1 = surface_values(model, mode, k, ns, x0, x1, y0, y1,
                                                          k10, k11, e0, e1, H, p)
-            args = (model, mode, x0, x1, k10, k11, c0, c1, c2, n_mod, off, h, p)
+            args = (model, mode, x0, x1, k10, k11, c0, c1, c2, n_mod, off, h, p, comp)
             lo = 0.0
             glo = g0
             hi = -1.0
@@ -199,18 +231,33 @@ def advance_step(model, p, n, N, table, ist, fst, imp_t, imp_pre, imp_post, max_
             if tk < best_t or best_k < 0:
                 best_t = tk
                 best_k = k
-        if best_k < 0:
+        ice_now = False
+        if comp is not None:
+            # the next ice arrival is a forced event if it comes first
+            if ia < ia_end:
+                ta = max(min(comp[3][ia] - n_mod * h, h) - off, 0.0)
+                if ta <= best_t:
+                    best_t = ta
+                    ice_now = True
+        if best_k < 0 and not ice_now:
             x0, x1 = y0, y1
             k10, k11 = e0, e1
             off = h
             break
         # advance exactly to the crossing
         if best_t > 0.0:
-            s2c = sin_at(n_mod, off + 0.5 * best_t, h, nu)
-            s3c = sin_at(n_mod, off + best_t, h, nu)
+            s2c = forcing_value(comp, n_mod, off + 0.5 * best_t, h, nu)
+            s3c = forcing_value(comp, n_mod, off + best_t, h, nu)
             x0, x1 = rk4(model, mode, x0, x1, best_t, k10, k11, s2c, s3c, p)
         off = off + best_t
         tau = n * h + off
+        if comp is not None:
+            if ice_now:
+                sv = forcing_value(comp, n_mod, off, h, nu) if off < h else s_end
+                mode, x0, x1 = kicked(model, mode, x0, x1, comp[4][ia], sv, p)
+                ia += 1
+                k10, k11 = M.rhs(model, mode, x0, x1, sv, p)
+                continue
         if best_k == ns:
             status = STATUS_CAPSIZED
             fst[F_TEND] = tau
@@ -219,7 +266,7 @@ def advance_step(model, p, n, N, table, ist, fst, imp_t, imp_pre, imp_post, max_
         ev_this_step += 1
         qb, dqb = M.to_physical(model, mode, x0, x1, p)
         mode, x0, x1 = M.event(model, mode, best_k, x0, x1, r, p)
-        sv = sin_at(n_mod, off, h, nu) if off < h else s_end
+        sv = forcing_value(comp, n_mod, off, h, nu) if off < h else s_end
         if best_k == 0:
             qa, dqa = M.to_physical(model, mode, x0, x1, p)
             ni = ist[I_NIMP]
@@ -252,7 +299,7 @@ def advance_step(model, p, n, N, table, ist, fst, imp_t, imp_pre, imp_post, max_
 
 @njit(cache=True)
 def integrate_kernel(model, p, mode, x0, x1, n_steps, N, table,
-                     strobe, imp_t, imp_pre, imp_post, dense, max_events):
+                     strobe, imp_t, imp_pre, imp_post, dense, max_events, comp=None):
     """Integrate one trajectory over ``n_steps`` grid steps from tau = 0.
 
     Outputs are written in place: ``strobe[k]`` = physical (q, q') at tau = k T
@@ -261,6 +308,7 @@ def integrate_kernel(model, p, mode, x0, x1, n_steps, N, table,
     rows for a divisor s of n_steps, (q, q', x0, x1, mode) at every s-th grid
     point (s = 1: every grid point; s = m: the requested grid of a run the step
     guard refined by m, see :meth:`roll.params.Numerics.refinement`).
+    ``table``/``comp`` are the forcing source (:func:`advance_step`).
 
     Returns (status, tau_end, mode, x0, x1, n_impacts, n_sticks, stuck_time, n_events).
     """
@@ -280,7 +328,12 @@ def integrate_kernel(model, p, mode, x0, x1, n_steps, N, table,
     if want_dense:
         record_dense(dense, 0, q, dq, ist, fst)
     for n in range(n_steps):
-        advance_step(model, p, n, N, table, ist, fst, imp_t, imp_pre, imp_post, max_events)
+        if comp is None:  # one signature of advance_step for every harmonic caller
+            advance_step(model, p, n, N, table, ist, fst, imp_t, imp_pre, imp_post,
+                         max_events, None)
+        else:
+            advance_step(model, p, n, N, table, ist, fst, imp_t, imp_pre, imp_post,
+                         max_events, comp)
         if ist[I_STATUS] != STATUS_OK:
             break
         at_dense = want_dense and (n + 1) % stride == 0

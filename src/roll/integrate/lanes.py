@@ -29,6 +29,13 @@ flags.  When no initial conditions are left, the live lanes are packed into the
 first chunks at each period boundary, so that the tail of a block does not step
 empty chunks.  The block loop asks LLVM for 512-bit vectors where the CPU has
 them (:func:`_prefer_wide_vectors`).
+
+Forced runs (:mod:`roll.integrate.forced`).  With a per-trajectory forcing the lanes
+no longer share stage values: each lane's F[2n + 1], F[2n + 2] are gathered into two
+more fields of its chunk (FLD_F2, FLD_F3) before the chunk step, and the fast path
+reads them there (a compile-time variant of the same loop; the harmonic loop reads
+the two scalars as before).  A lane with an ice arrival in the step takes the slow
+path.  The source of the forcing is :mod:`roll.integrate.forcing`.
 """
 from __future__ import annotations
 
@@ -43,13 +50,15 @@ from roll.integrate.kernel import (
     F_K0, F_K1, F_TEND, F_X0, F_X1, I_MODE, I_NIMP, I_NSTICK, I_STATUS, I_STUCK,
     STATUS_OK, advance_step, init_state, initial_state,
 )
+from roll.integrate.forcing import arrival_step
 from roll.integrate.rk4 import rk4
 from roll.params import P_NU
 
 W = 16  # lanes per chunk (4 AVX2 / 2 AVX-512 vectors of float64)
-# fields of a chunk in S, W values each: two (x0, x1, k0, k1) buffers, mode
-BUF_A, BUF_B, FLD_MODE = 0, 4, 8
-NFIELD = 9
+# fields of a chunk in S, W values each: two (x0, x1, k0, k1) buffers, mode, and the
+# per-lane forcing at the step's mid and end (forced runs only)
+BUF_A, BUF_B, FLD_MODE, FLD_F2, FLD_F3 = 0, 4, 8, 9, 10
+NFIELD = 11
 CHUNK = NFIELD * W
 
 
@@ -150,18 +159,26 @@ def _exact_candidate(model, mode, k, ns, x0, x1, y0, y1, k0, k1, e0, e1, H, p):
 
 
 @njit(cache=True, inline="always")
-def _chunk_loop(model, p, S, b, src, dst, H, s2, s3):
+def _chunk_loop(model, p, S, b, src, dst, H, s2, s3, lane_f):
     """RK4 over the W lanes of the chunk at offset b, from buffer src to buffer dst,
-    plus the event screen; returns the flagged lanes as a bit mask."""
+    plus the event screen; returns the flagged lanes as a bit mask.  The stage
+    forcing is the scalars s2, s3 (harmonic) or, with the constant ``lane_f`` true,
+    each lane's own values in the chunk's fields FLD_F2, FLD_F3 (forced runs)."""
     nf = 0
     for j in range(W):
+        if lane_f:
+            a2 = S[b + FLD_F2 * W + j]
+            a3 = S[b + FLD_F3 * W + j]
+        else:
+            a2 = s2
+            a3 = s3
         m = int(S[b + FLD_MODE * W + j])
         x0 = S[b + src * W + j]
         x1 = S[b + (src + 1) * W + j]
         k0 = S[b + (src + 2) * W + j]
         k1 = S[b + (src + 3) * W + j]
-        y0, y1 = rk4(model, m, x0, x1, H, k0, k1, s2, s3, p)
-        e0, e1 = M.rhs(model, m, y0, y1, s3, p)
+        y0, y1 = rk4(model, m, x0, x1, H, k0, k1, a2, a3, p)
+        e0, e1 = M.rhs(model, m, y0, y1, a3, p)
         S[b + dst * W + j] = y0
         S[b + (dst + 1) * W + j] = y1
         S[b + (dst + 2) * W + j] = e0
@@ -172,21 +189,44 @@ def _chunk_loop(model, p, S, b, src, dst, H, s2, s3):
 
 
 @njit(cache=True, inline="always")
-def _chunk_step(model, p, S, b, par, H, s2, s3):
+def _chunk_step(model, p, S, b, par, H, s2, s3, lane_f):
     """One grid step of a chunk; the model is dispatched here, outside the lane
     loop, with a constant id (and constant buffer offsets) per branch, so that each
-    inlined loop is branch-free and LLVM vectorises it."""
+    inlined loop is branch-free and LLVM vectorises it.  ``lane_f`` (per-lane
+    forcing) is a literal at each call site, so it is a constant too."""
     if model == M.MODEL2:
         if par == 0:
-            return _chunk_loop(M.MODEL2, p, S, b, BUF_A, BUF_B, H, s2, s3)
-        return _chunk_loop(M.MODEL2, p, S, b, BUF_B, BUF_A, H, s2, s3)
+            return _chunk_loop(M.MODEL2, p, S, b, BUF_A, BUF_B, H, s2, s3, lane_f)
+        return _chunk_loop(M.MODEL2, p, S, b, BUF_B, BUF_A, H, s2, s3, lane_f)
     if model == M.RK:
         if par == 0:
-            return _chunk_loop(M.RK, p, S, b, BUF_A, BUF_B, H, s2, s3)
-        return _chunk_loop(M.RK, p, S, b, BUF_B, BUF_A, H, s2, s3)
+            return _chunk_loop(M.RK, p, S, b, BUF_A, BUF_B, H, s2, s3, lane_f)
+        return _chunk_loop(M.RK, p, S, b, BUF_B, BUF_A, H, s2, s3, lane_f)
     if par == 0:
-        return _chunk_loop(M.ELASTIC, p, S, b, BUF_A, BUF_B, H, s2, s3)
-    return _chunk_loop(M.ELASTIC, p, S, b, BUF_B, BUF_A, H, s2, s3)
+        return _chunk_loop(M.ELASTIC, p, S, b, BUF_A, BUF_B, H, s2, s3, lane_f)
+    return _chunk_loop(M.ELASTIC, p, S, b, BUF_B, BUF_A, H, s2, s3, lane_f)
+
+
+NO_ICE = np.iinfo(np.int64).max  # no ice arrival left
+
+
+@njit(cache=True)
+def _next_ice(times, n, H):
+    """The step of the first arrival at or after step n (:func:`roll.integrate.forcing.
+    arrival_step`, the scalar kernel's rule), or NO_ICE - nothing is added to it."""
+    i0 = np.searchsorted(times, n * H, side="left")
+    if i0 >= times.shape[0]:
+        return NO_ICE // 2
+    return arrival_step(times[i0], H)
+
+
+@njit(cache=True, inline="always")
+def _chunk_min(a, c):
+    """The least of a[c W:(c + 1) W]."""
+    v = a[c * W]
+    for j in range(1, W):
+        v = min(v, a[c * W + j])
+    return v
 
 
 @njit(cache=True, inline="always")
@@ -204,7 +244,7 @@ def _park(S, l, cur):
 
 
 @njit(cache=True, inline="always")
-def _move_lane(S, cur, src, dst, ist, fst, lane_traj, lane_n0, lane_imp0, special):
+def _move_lane(S, cur, src, dst, ist, fst, lane_traj, lane_n0, lane_imp0, special, ice_abs):
     for f in range(4):
         S[_at(dst, cur + f)] = S[_at(src, cur + f)]
     S[_at(dst, FLD_MODE)] = S[_at(src, FLD_MODE)]
@@ -215,6 +255,7 @@ def _move_lane(S, cur, src, dst, ist, fst, lane_traj, lane_n0, lane_imp0, specia
     lane_n0[dst] = lane_n0[src]
     lane_imp0[dst] = lane_imp0[src]
     special[dst] = special[src]
+    ice_abs[dst] = ice_abs[src]
     lane_traj[src] = -1
     special[src] = True
     _park(S, src, cur)
@@ -223,12 +264,24 @@ def _move_lane(S, cur, src, dst, ist, fst, lane_traj, lane_n0, lane_imp0, specia
 @njit(cache=True)
 def _run_block(model, p, q0s, dq0s, order, start, stop, stride, n_steps, N, table,
                max_events, keep, L, status, tau_end, n_imp, n_stick, final, strobe_keep,
-               imp_window):
+               imp_window, forcing):
     """Integrate trajectories order[start:stop:stride] in L lockstep lanes (one thread).
 
     The lane state lives in ``S`` (see the module docstring); ``ist``/``fst`` rows
     hold the rest of a lane's scalar-kernel state and are synchronised with ``S``
-    only around slow-path steps and at period boundaries."""
+    only around slow-path steps and at period boundaries.
+
+    ``forcing`` None: the harmonic forcing of the sine ``table``.  Else
+    (table, nu, amp, phase, ice_t, ice_J, ice_n), C-contiguous: (n, 2 n_steps + 1),
+    three (n, K), two (n, M) (row i's first ice_n[i] arrivals, sorted) and (n,):
+    trajectory i's own forcing (:mod:`roll.integrate.forcing`); numba compiles the
+    two as separate variants (``forcing is None`` is pruned at compile time).  At
+    each period boundary every lane's table index is set (``lane_base``), and before
+    each chunk step the chunk's two W-vectors of stage values F[2n + 1], F[2n + 2]
+    are gathered into its FLD_F2/FLD_F3 fields, so that the fast path's loads are
+    contiguous and provably unaliased.  A lane whose next ice arrival (``ice_abs``,
+    a block step; ``ice_min`` per chunk skips the test) falls in the step takes the
+    slow path, where the scalar step applies it."""
     _prefer_wide_vectors()
     H = 2.0 * np.pi / p[P_NU] / N
     ns = M.n_surfaces(model)
@@ -257,6 +310,18 @@ def _run_block(model, p, q0s, dq0s, order, start, stop, stride, n_steps, N, tabl
     fst1 = fst_v[6 * Lp:6 * Lp + 6]
     none = fst_v[:0]
     tbl = _unowned(table)
+    # forced runs: the block's forcing buffer and each lane's next ice step
+    ice_abs = np.full(Lp, NO_ICE // 2, np.int64)  # block step of the lane's next arrival
+    ice_min = np.full(nch, NO_ICE // 2, np.int64)  # the least of a chunk's ice_abs
+    lane_base = np.zeros(Lp, np.int64)  # lane's table index at the period's start
+    if forcing is None:
+        R = 0
+        K = 0
+        MI = 0
+    else:
+        R = forcing[0].shape[1]
+        K = forcing[1].shape[1]
+        MI = forcing[4].shape[1]
     nxt = start
     n_active = 0
     n_live_ch = nch  # chunks holding live lanes
@@ -295,6 +360,7 @@ def _run_block(model, p, q0s, dq0s, order, start, stop, stride, n_steps, N, tabl
                         n_stuck[l // W] -= 1
                     lane_traj[l] = -1
                     special[l] = True
+                    ice_abs[l] = NO_ICE // 2
                     _park(S, l, cur)
                     n_active -= 1
                 elif ln > 0:
@@ -312,8 +378,16 @@ def _run_block(model, p, q0s, dq0s, order, start, stop, stride, n_steps, N, tabl
                     i = order[nxt]
                     nxt += stride
                     m0, a0, a1 = initial_state(model, q0s[i], dq0s[i], p)
-                    init_state(model, p, m0, a0, a1, tbl, ist_v[6 * l:6 * l + 6],
-                               fst_v[6 * l:6 * l + 6])
+                    if forcing is None:
+                        init_state(model, p, m0, a0, a1, tbl, ist_v[6 * l:6 * l + 6],
+                                   fst_v[6 * l:6 * l + 6])
+                    else:
+                        ftab = _unowned(forcing[0])
+                        init_state(model, p, m0, a0, a1, ftab[i * R:(i + 1) * R],
+                                   ist_v[6 * l:6 * l + 6], fst_v[6 * l:6 * l + 6])
+                        ice_abs[l] = nb + _next_ice(_unowned(forcing[4])[i * MI:i * MI
+                                                                         + forcing[6][i]],
+                                                    0, H)
                     S[_at(l, FLD_MODE)] = ist[l, I_MODE]
                     S[_at(l, cur)] = fst[l, F_X0]
                     S[_at(l, cur + 1)] = fst[l, F_X1]
@@ -349,15 +423,39 @@ def _run_block(model, p, q0s, dq0s, order, start, stop, stride, n_steps, N, tabl
                         n_stuck[hi // W] -= 1
                         n_stuck[lo // W] += 1
                     _move_lane(S, cur, hi, lo, ist, fst, lane_traj, lane_n0, lane_imp0,
-                               special)
+                               special, ice_abs)
                 n_live_ch = (n_active + W - 1) // W
-        s2 = table[2 * m + 1]
-        s3 = table[(2 * m + 2) % (2 * N)]
+            if forcing is not None:
+                # where each live lane's period starts in the table; idle lanes read
+                # row 0 (their NaN state ignores it); each chunk's first ice step
+                for l in range(Lp):
+                    i = lane_traj[l]
+                    lane_base[l] = i * R + 2 * (nb - lane_n0[l]) if i >= 0 else 0
+                for c in range(nch):
+                    ice_min[c] = _chunk_min(ice_abs, c)
+        if forcing is None:
+            s2 = table[2 * m + 1]
+            s3 = table[(2 * m + 2) % (2 * N)]
+        else:
+            s2 = 0.0
+            s3 = 0.0
         cur = BUF_A if par == 0 else BUF_B
         nxt_buf = BUF_B if par == 0 else BUF_A
         for c in range(n_live_ch):
             b = c * CHUNK
-            mask = _chunk_step(model, p, S, b, par, H, s2, s3)
+            if forcing is None:
+                mask = _chunk_step(model, p, S, b, par, H, s2, s3, False)
+            else:
+                ftab = _unowned(forcing[0])
+                for j in range(W):  # gather the chunk's stage values into S
+                    o = lane_base[c * W + j] + 2 * m
+                    S[b + FLD_F2 * W + j] = ftab[o + 1]
+                    S[b + FLD_F3 * W + j] = ftab[o + 2]
+                mask = _chunk_step(model, p, S, b, par, H, s2, s3, True)
+                if ice_min[c] <= nb:
+                    for j in range(W):
+                        if ice_abs[c * W + j] == nb:
+                            mask |= 1 << j  # an ice arrival in this step: slow path
             if n_stuck[c] > 0 or force:
                 mask = (1 << W) - 1  # stuck lanes take the slow path at every step
             while mask != 0:
@@ -367,6 +465,8 @@ def _run_block(model, p, q0s, dq0s, order, start, stop, stride, n_steps, N, tabl
                 if special[l]:
                     if lane_traj[l] < 0 or ist[l, I_STATUS] != STATUS_OK:
                         continue
+                    slow = True
+                elif forcing is not None and ice_abs[l] == nb:
                     slow = True
                 else:
                     slow = False
@@ -399,8 +499,25 @@ def _run_block(model, p, q0s, dq0s, order, start, stop, stride, n_steps, N, tabl
                     fst1[F_X1] = S[b + (cur + 1) * W + j]
                     fst1[F_K0] = S[b + (cur + 2) * W + j]
                     fst1[F_K1] = S[b + (cur + 3) * W + j]
-                    advance_step(model, p, nb - lane_n0[l], N, tbl, ist1, fst1, none,
-                                  none, none, max_events)
+                    if forcing is None:
+                        advance_step(model, p, nb - lane_n0[l], N, tbl, ist1, fst1, none,
+                                     none, none, max_events, None)
+                    else:
+                        i = lane_traj[l]
+                        ftab = _unowned(forcing[0])
+                        cnu = _unowned(forcing[1])
+                        camp = _unowned(forcing[2])
+                        cph = _unowned(forcing[3])
+                        ice_t = _unowned(forcing[4])[i * MI:i * MI + forcing[6][i]]
+                        ice_j = _unowned(forcing[5])[i * MI:i * MI + forcing[6][i]]
+                        ln = nb - lane_n0[l]
+                        advance_step(model, p, ln, N, ftab[i * R:(i + 1) * R],
+                                     ist1, fst1, none, none, none, max_events,
+                                     (cnu[i * K:(i + 1) * K], camp[i * K:(i + 1) * K],
+                                      cph[i * K:(i + 1) * K], ice_t, ice_j))
+                        if ice_abs[l] == nb:
+                            ice_abs[l] = lane_n0[l] + _next_ice(ice_t, ln + 1, H)
+                            ice_min[c] = _chunk_min(ice_abs, c)
                     for c6 in range(6):
                         ist[l, c6] = ist1[c6]
                         fst[l, c6] = fst1[c6]
@@ -421,16 +538,19 @@ def _run_block(model, p, q0s, dq0s, order, start, stop, stride, n_steps, N, tabl
         if m == N:
             m = 0
     _keep_alive(S_owner, ist, fst)  # the owners of the views, up to here
+    _keep_alive(table, table, table)
 
 
 @njit(parallel=True, cache=True)
 def lanes_kernel(model, p, q0s, dq0s, order, n_steps, N, table, max_events, keep, L,
-                 n_blocks, status, tau_end, n_imp, n_stick, final, strobe_keep, imp_window):
+                 n_blocks, status, tau_end, n_imp, n_stick, final, strobe_keep, imp_window,
+                 forcing=None):
     """Deal ``order`` round-robin into ``n_blocks`` blocks (which balances blocks
     whose trajectories differ in length, e.g. where capsizes cluster on the grid),
-    one lane block each."""
+    one lane block each.  ``forcing``: None (harmonic, the sine ``table``) or each
+    trajectory's own forcing (see :func:`_run_block`)."""
     n = order.shape[0]
     for b in prange(n_blocks):
         _run_block(model, p, q0s, dq0s, order, np.int64(b), n, np.int64(n_blocks), n_steps,
                    N, table, max_events, keep, L, status, tau_end, n_imp, n_stick, final,
-                   strobe_keep, imp_window)
+                   strobe_keep, imp_window, forcing)
