@@ -7,6 +7,7 @@
     roll integrity    attractors continued over a or nu, integrity measures (GIM, IIM, LIM)
     roll bifurcation  regimes along a sweep of a or nu
     roll classify     the regime of one initial condition, in words
+    roll capsize      Monte Carlo capsize probability in a random sea / under ice impulses
     roll plot FILE    the standard figure of a dataset roll wrote
     roll check-config workflow config files, with the line of a YAML error
 
@@ -26,12 +27,13 @@ import re
 import sys
 import time
 
-from roll.cli import (basin, bifurcation, chart, check_config, classify, common, integrity, plot,
-                      sf, simulate)
+from roll.cli import (basin, bifurcation, capsize, chart, check_config, classify, common,
+                      integrity, plot, sf, simulate)
 
 #: subcommand -> its module (each has ``add_parser(sub)`` and ``run(args, ui)``)
 COMMANDS = {"simulate": simulate, "basin": basin, "sf": sf, "chart": chart,
-            "bifurcation": bifurcation, "classify": classify, "integrity": integrity, "plot": plot,
+            "bifurcation": bifurcation, "classify": classify, "integrity": integrity,
+            "capsize": capsize, "plot": plot,
             "check-config": check_config}
 
 

@@ -5,7 +5,9 @@ Trajectory i's :class:`numpy.random.SeedSequence` is ``SeedSequence(seed).spawn(
 computed in nor the lane or thread), i.e. ``SeedSequence(seed, spawn_key=(i,))``.  Its
 children are the streams: child 0 drives the sea (:mod:`roll.excitation.realisation`),
 child 1 the ice loads (:mod:`roll.excitation.ice`, which splits it once more into
-gaps, magnitudes and signs), so a sea and ice on the same trajectory are independent.
+gaps, magnitudes and signs), child 2 the initial state where it is drawn
+(:mod:`roll.mapping.capsize_probability`), so sea, ice and start of one trajectory are
+independent and adding a stream changes none of the others.
 """
 from __future__ import annotations
 
@@ -16,7 +18,7 @@ from roll.params import ParameterError, check_range
 __all__ = ["STREAMS", "check_seed", "check_trajectories", "trajectory_rng", "sub_rngs"]
 
 #: stream number of each excitation within a trajectory's SeedSequence
-STREAMS = {"sea": 0, "ice": 1}
+STREAMS = {"sea": 0, "ice": 1, "start": 2}
 SEED_MAX = 2**63 - 1
 
 
@@ -42,7 +44,7 @@ def check_trajectories(trajectories) -> np.ndarray:
 
 def trajectory_rng(seed: int, i: int, stream: str) -> np.random.Generator:
     """The generator of trajectory ``i``'s ``stream`` (a key of :data:`STREAMS`):
-    ``default_rng(SeedSequence(seed).spawn(n)[i].spawn(2)[STREAMS[stream]])``."""
+    ``default_rng(SeedSequence(seed).spawn(n)[i].spawn(3)[STREAMS[stream]])``."""
     if stream not in STREAMS:
         raise ParameterError(f"stream = {stream!r} is not one of {', '.join(STREAMS)}", "stream")
     ss = np.random.SeedSequence(check_seed(seed), spawn_key=(int(i), STREAMS[stream]))
