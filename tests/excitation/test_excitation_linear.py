@@ -4,17 +4,10 @@ import pytest
 from scipy import integrate
 
 from roll.excitation import realisation as R
-from roll.excitation.spectrum import ForcingSpectrum
+from roll.excitation.spectrum import ForcingSpectrum, linear_response_variance
 
 SP = ForcingSpectrum("pierson_moskowitz", nu_p=1.0, sigma_f=0.05, gamma=1.0, band_fraction=0.9)
 M, K, WINDOW = 8, 512, 1000.0
-
-
-def _target(zeta):
-    lo, hi = SP.band
-    val, _ = integrate.quad(lambda v: float(SP.density(v)) / ((1 - v * v) ** 2 + (zeta * v) ** 2),
-                            lo, hi, points=[1.0], limit=500, epsabs=0.0, epsrel=1e-10)
-    return val
 
 
 @pytest.mark.parametrize("zeta", [0.05, 0.1])
@@ -25,7 +18,7 @@ def test_response_variance_matches_the_quadrature(zeta):
     length, checked against its own spread); the control-variate estimate subtracts
     the record's analytic steady state x_ss (whose phase average is exactly
     sum amp^2 |H|^2 / 2) and is held to 2 %."""
-    target = _target(zeta)
+    target = linear_response_variance(SP, zeta)
     nu, amp, ph = R.components(SP, 77, M, K)
     hfun = 1.0 / (1.0 - nu**2 + 1j * zeta * nu)
 

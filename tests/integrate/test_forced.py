@@ -4,11 +4,10 @@ import math
 import numba
 import numpy as np
 import pytest
-from scipy import integrate
 
 from roll.excitation.ice import IceLoads
 from roll.excitation.ice import arrivals as ice_arrivals
-from roll.excitation.spectrum import ForcingSpectrum
+from roll.excitation.spectrum import ForcingSpectrum, linear_response_variance
 from roll.integrate.batch import run_batch
 from roll.integrate.events import surface_coeffs
 from roll.integrate.forced import (
@@ -161,13 +160,6 @@ def test_impacts_inside_a_step_lie_on_the_barrier(model):
     assert checked >= 4
 
 
-def _linear_target(sp, zeta):
-    lo, hi = sp.band
-    val, _ = integrate.quad(lambda v: float(sp.density(v)) / ((1 - v * v) ** 2 + (zeta * v) ** 2),
-                            lo, hi, points=[1.0], limit=500, epsabs=0.0, epsrel=1e-10)
-    return val
-
-
 @pytest.mark.parametrize("zeta", [0.05, 0.1])
 def test_linear_oscillator_variance(zeta):
     """q'' + zeta q' + q = F (C3 = C5 = gamma = 0; the barrier at q_i = -0.999 and
@@ -197,7 +189,7 @@ def test_linear_oscillator_variance(zeta):
         x_ss = (c @ np.exp(1j * np.outer(fe.nu[i], t))).real
         assert np.max(np.abs(q - x_ss)) < 1e-3 * np.max(np.abs(x_ss))
         est.append(np.mean(q**2) - np.mean(x_ss**2) + 0.5 * np.sum(np.abs(c) ** 2))
-    assert abs(np.mean(est) / _linear_target(sp, zeta) - 1.0) < 0.02
+    assert abs(np.mean(est) / linear_response_variance(sp, zeta) - 1.0) < 0.02
 
 
 @pytest.mark.parametrize("change, key", [

@@ -24,6 +24,7 @@ from roll.params import ParameterError, check_range
 
 __all__ = [
     "SPECTRA",
+    "linear_response_variance",
     "G",
     "ForcingSpectrum",
     "jonswap_shape",
@@ -206,3 +207,17 @@ def from_sea_state(hs, tp, gamma, omega_n, alpha0=1.0, phi_c=math.radians(82.0),
     check_range("sigma_f", sigma_f, *SIGMA_RANGE)
     return ForcingSpectrum("wave_slope", nu_p=nu_p, sigma_f=sigma_f, gamma=gamma,
                            nu_cut=cut * nu_p)
+
+
+def linear_response_variance(spectrum: ForcingSpectrum, zeta: float) -> float:
+    """Stationary variance of q for the linear oscillator q'' + zeta q' + q = F(tau)
+    under ``spectrum``: int S_F(nu) / ((1 - nu^2)^2 + (zeta nu)^2) dnu over its band
+    (adaptive quadrature to 1e-10 relative, the resonance nu = 1 a break point): the
+    known answer the realisations and the kernels are checked against."""
+    check_range("zeta", zeta, 0.0, 10.0, lo_open=True)
+    lo, hi = spectrum.band
+    points = [1.0] if lo < 1.0 < hi else None
+    val, _ = integrate.quad(
+        lambda v: float(spectrum.density(v)) / ((1 - v * v) ** 2 + (zeta * v) ** 2),
+        lo, hi, points=points, limit=500, epsabs=0.0, epsrel=1e-10)
+    return float(val)
