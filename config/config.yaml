@@ -41,7 +41,7 @@ basins:
     a_min: 0.0
     a_max: 0.3
     a_step: 0.004
-    chunks: 2
+    chunks: 1          # one job per sweep on a laptop (each chunk is a job with ~4 s of start-up); the paper config fans out
   map:              # integrity charts S_f(nu, a), Fig. 4.31 (coarse by default)
     n: 21
     periods: 100
@@ -51,7 +51,7 @@ basins:
     a_min: 0.0
     a_max: 0.3
     a_step: 0.008
-    chunks: 4
+    chunks: 1
   convergence:
     cases:
       - {model: elastic, nu: 0.88, a: 0.12, e: 1.0}
