@@ -8,6 +8,7 @@ import pytest
 import xarray as xr
 
 from roll.plots import response, style, unperturbed
+from roll.plots.quality import check_figure
 
 try:
     from PIL import Image
@@ -79,7 +80,7 @@ def test_style_apply_and_grid():
     fig.clear()
 
 
-def test_save_is_atomic_on_error(tmp_path):
+def test_save_is_atomic_on_error(tmp_path, monkeypatch):
     fig, (ax,) = style.panel_grid(1, ncols=1)
     ax.plot([0, 1], [0, 1])
 
@@ -91,8 +92,34 @@ def test_save_is_atomic_on_error(tmp_path):
 
     fig.savefig = broken
     with pytest.raises(Boom):
+        style.save(fig, tmp_path / "f.svg", "3.5", "caption")
+    assert os.listdir(tmp_path) == []
+    # a PNG is written from the pixels the figure check rendered (no second draw)
+    fig, (ax,) = style.panel_grid(1, ncols=1)
+    ax.plot([0, 1], [0, 1])
+    monkeypatch.setattr("matplotlib.image.imsave", broken)
+    with pytest.raises(Boom):
         style.save(fig, tmp_path / "f.png", "3.5", "caption")
     assert os.listdir(tmp_path) == []
+
+
+def test_png_from_the_checked_pixels_equals_savefig(tmp_path):
+    def figure():
+        fig, axes = style.panel_grid(2, ncols=2)
+        for ax in axes:
+            ax.plot([0, 1], [0, 1], label="x")
+            ax.set_xlabel("x")
+            ax.set_ylabel("y")
+        return fig
+
+    out = style.save(figure(), tmp_path / "a.png", "3.5", "caption")
+    fig = figure()
+    check_figure(fig, dpi=style.DPI)
+    fig.savefig(tmp_path / "b.png", dpi=style.DPI)
+    if Image is not None:
+        a = np.asarray(Image.open(out))
+        b = np.asarray(Image.open(tmp_path / "b.png"))
+        assert a.shape == b.shape and np.array_equal(a, b)
 
 
 def test_fig3_02(tmp_path):

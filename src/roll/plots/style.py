@@ -436,6 +436,21 @@ def _metadata(fmt: str, thesis_figure: str, caption: str) -> dict:
     raise ValueError(f"unsupported figure format {fmt!r} (use .png, .pdf or .svg)")
 
 
+def _checked_pixels(fig: Figure):
+    """The RGBA pixels :func:`roll.plots.quality.check_figure` just rendered at
+    :data:`DPI`, or None if the canvas holds anything else (then the figure is
+    drawn again by ``savefig``).  Reusing them halves the cost of saving a PNG: the
+    check's draw was as expensive as savefig's (0.8-1.0 s of a 2.5 s figure job)."""
+    renderer = getattr(fig.canvas, "renderer", None)
+    if renderer is None or getattr(fig, "stale", True):
+        return None
+    width, height = fig.get_size_inches() * DPI
+    rgba = np.asarray(renderer.buffer_rgba())
+    if rgba.shape[:2] != (int(round(height)), int(round(width))) or renderer.dpi != DPI:
+        return None
+    return rgba.copy()
+
+
 def save(fig: Figure, path: str | os.PathLike, thesis_figure: str, caption: str) -> Path:
     """Check ``fig``, write it atomically to ``path`` with thesis metadata, close it.
 
@@ -463,7 +478,15 @@ def save(fig: Figure, path: str | os.PathLike, thesis_figure: str, caption: str)
             print(f"figure check warning: {line}", file=sys.stderr)
         if not problems:
             print(f"figure check passed: {path}", file=sys.stderr)
-        atomic_write(path, lambda tmp: fig.savefig(tmp, format=fmt, dpi=DPI, metadata=metadata))
+        rgba = _checked_pixels(fig) if fmt == "png" else None
+        if rgba is not None:  # the check drew it at DPI already: write those pixels
+            from matplotlib.image import imsave  # noqa: PLC0415
+
+            atomic_write(path, lambda tmp: imsave(tmp, rgba, format="png", dpi=DPI,
+                                                  metadata=metadata))
+        else:
+            atomic_write(path, lambda tmp: fig.savefig(tmp, format=fmt, dpi=DPI,
+                                                       metadata=metadata))
     finally:
         _close(fig)
     return path
