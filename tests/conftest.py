@@ -13,7 +13,7 @@ ROOT = Path(__file__).resolve().parents[1]
 if str(ROOT / "src") not in sys.path:  # allow running without an editable install
     sys.path.insert(0, str(ROOT / "src"))
 
-COPIED = ("Snakefile", "workflow", "config", "src", "docs")
+COPIED = ("Snakefile", "workflow", "config", "src", "docs", "profiles")
 SMOKE = ("--configfile", "config/smoke.yaml")
 #: The browser of the report tests (marker ``browser``; Debian's chromium package).
 CHROMIUM = Path("/usr/bin/chromium")
