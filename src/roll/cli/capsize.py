@@ -4,9 +4,13 @@ curve and the capsize rate."""
 from __future__ import annotations
 
 from roll.cli import common as c
+from roll.params import ParameterError
 
 HELP = "Monte Carlo capsize probability in a random sea and/or under ice impulses"
 SEAS = ("jonswap", "pierson_moskowitz", "none")
+#: keys of roll.excitation's range errors -> the options of this command
+SEA_OPTIONS = {"nu_p": "--nu-p", "sigma_f": "--sigma", "gamma": "--peak-gamma",
+               "rate": "--ice-rate", "mean": "--ice-mean", "nu": "--nu-p"}
 
 
 def add_parser(sub) -> None:
@@ -46,9 +50,25 @@ def add_parser(sub) -> None:
 def run(args, ui: c.Reporter):
     """Check, integrate, return (dataset, summary line)."""
     from roll.excitation.ice import IceLoads  # noqa: PLC0415
+    from roll.excitation.seeding import check_seed  # noqa: PLC0415
     from roll.excitation.spectrum import ForcingSpectrum  # noqa: PLC0415
     from roll.mapping.capsize_probability import capsize_probability  # noqa: PLC0415
 
+    # the spectrum and the ice loads check their own ranges; their keys name options
+    # of this command ("gamma" is the peak enhancement here, not --gamma's damping)
+    try:
+        check_seed(args.seed)
+        sea = None
+        if args.sea != "none":
+            gamma = 1.0 if args.sea == "pierson_moskowitz" else args.peak_gamma
+            sea = ForcingSpectrum(args.sea, nu_p=args.nu_p, sigma_f=args.sigma, gamma=gamma)
+        ice = None
+        if args.ice_rate != 0.0:  # a negative or NaN rate is refused by IceLoads
+            ice = IceLoads(rate=args.ice_rate, mean=args.ice_mean,
+                           distribution=args.ice_distribution, sign=args.ice_sign,
+                           per="period", nu=args.nu_p)
+    except ParameterError as err:
+        raise c.CliError(SEA_OPTIONS.get(err.key, c.option_of(err.key)), str(err)) from None
     params = c.params_of(args, nu=args.nu_p)
     numerics = c.numerics_of(args)
     threads = c.check_threads(args.threads)
@@ -56,26 +76,9 @@ def run(args, ui: c.Reporter):
     c.count("--n", args.n, 1, 10_000_000)
     c.count("--chunk", args.chunk, 1, 1_000_000)
     c.count("--components", args.components, 8, 65536)
-    for option, value, lo, hi in (("--nu-p", args.nu_p, 0.1, 5.0), ("--sigma", args.sigma, 0.0, 10.0),
-                                  ("--peak-gamma", args.peak_gamma, 1.0, 10.0),
-                                  ("--ice-rate", args.ice_rate, 0.0, 1000.0)):
-        if not lo <= value <= hi:  # also NaN
-            raise c.CliError(option, f"{value} is out of range: allowed [{lo}, {hi}]")
-    if not 0.0 < args.ice_mean <= 10.0:
-        raise c.CliError("--ice-mean", f"{args.ice_mean} is out of range: allowed (0, 10]")
-    if not 0 <= args.seed < 2**63:
-        raise c.CliError("--seed", f"{args.seed} is out of range: allowed [0, 2^63)")
-    sea = None
-    if args.sea != "none":
-        gamma = 1.0 if args.sea == "pierson_moskowitz" else args.peak_gamma
-        sea = ForcingSpectrum(args.sea, nu_p=args.nu_p, sigma_f=args.sigma, gamma=gamma)
-    ice = None
-    if args.ice_rate > 0.0:
-        ice = IceLoads(rate=args.ice_rate, mean=args.ice_mean, distribution=args.ice_distribution,
-                       sign=args.ice_sign, per="period", nu=args.nu_p)
     if sea is None and ice is None:
         raise c.CliError("--sea", "none needs --ice-rate > 0 (nothing would excite the ship)")
-    ui.compiling(("forced_lanes_kernel",))
+    ui.compiling(("lanes_kernel",))  # forced_batch runs the lane kernel
     with ui.bar(args.n, "traj", "capsize") as bar:
         ds = capsize_probability(params, sea, args.seed, args.n, args.periods, numerics, ice,
                                  args.start, args.components, min(args.chunk, args.n), threads,

@@ -73,7 +73,7 @@ def attractor_measures(params: RollParams, basin, radii, lim0: float | None = No
       when no bounded attractor is reached from the grid).
 
     ``lim0`` is the calm-water LIM (:func:`calm_lim`, computed when not given)."""
-    safe = basin.labels >= 0
+    safe = basin.safe
     z0, dz0, inside = basin.z0, basin.dz0, basin.inside
     if lim0 is None:
         lim0 = calm_lim(params, z0, dz0, inside)
