@@ -23,14 +23,26 @@ as fast as the C loop); for every model the ratio of its lane rate to elastic's 
 the 2-thread speed-up are printed beside it.  The C loop is not part of roll: it is
 loaded from where it lies, never copied.
 
-    python -m roll.bench [--sea-sigma 0.0707] [--sea-components 256] [--sea-chunk 256]
+    python -m roll.bench [--sea-sigma 0.02,0.0707] [--sea-components 256] [--sea-chunk 256]
 
 Irregular sea (issue 20): for each model the lane kernel (one thread) under a JONSWAP
-sea (nu_p = nu = 0.88, gamma = 3.3, sigma_F = a / sqrt 2 by default: the variance of
-the harmonic a sin(nu tau)) on the same initial conditions, beside the harmonic lane
-kernel run in the same chunks of trajectories (the sea's tables are built per chunk,
-outside the timer, to bound memory); the ratio of their RK4 steps/s is printed
-(target >= 0.5).  ``--sea-chunk 0`` skips it.
+sea (nu_p = nu = 0.88, gamma = 3.3) on the same initial conditions, beside the harmonic
+lane kernel run in the same chunks of trajectories (the sea's tables are built per
+chunk, outside the timer, to bound memory); the ratio of their RK4 steps/s is printed
+(target >= 0.5), with the tables' time.  Two seas by default: sigma_F = 0.02, which
+capsizes about as often as the harmonic W (a few per cent), and a / sqrt 2 = 0.0707
+(the variance of a sin(nu tau)), which capsizes nearly every trajectory within a few
+periods: there a lane idles from its capsize to the end of the period (lanes refill at
+period boundaries), which the steps/s of the survivors does not count.
+``--sea-chunk 0`` skips it.
+
+    python -m roll.bench --mc 100000 [--mc-threads 2]
+
+Monte Carlo throughput (issue 20's "1e5 realisations x 200 periods of Model 2 in at most
+5 minutes on 2 cores"): ``roll.mapping.capsize_probability`` for Model 2, e = 0.8, a JONSWAP
+sea nu_p = 0.9, gamma 3.3, sigma_F = 0.04, from rest, 200 periods, the given number of
+trajectories on ``--mc-threads`` threads, everything timed (tables, kernel, summary);
+prints the wall time, the time scaled to 1e5 and P(capsize).  Off by default (0).
 """
 from __future__ import annotations
 
@@ -166,6 +178,26 @@ def sea_against_harmonic(P: RollParams, q0, dq0, periods: int, num: Numerics, la
             "table_seconds": t_tab}
 
 
+def monte_carlo_throughput(n: int, threads: int, periods: int = 200) -> float:
+    """Time ``capsize_probability`` (Model 2, e = 0.8, JONSWAP nu_p = 0.9, gamma 3.3,
+    sigma_F = 0.04, from rest) for n trajectories x ``periods`` on ``threads`` threads,
+    after a small warm-up run; prints and returns the wall seconds."""
+    from roll.mapping.capsize_probability import capsize_probability  # noqa: PLC0415
+
+    P = RollParams(model="model2", nu=0.9, e=0.8)
+    sea = ForcingSpectrum("jonswap", nu_p=0.9, sigma_f=0.04, gamma=3.3)
+    capsize_probability(P, sea, 1, 64, 4, threads=threads)
+    t0 = time.perf_counter()
+    ds = capsize_probability(P, sea, 2026, n, periods, threads=threads)
+    dt = time.perf_counter() - t0
+    print(f"\nMonte Carlo: model2, e = 0.8, JONSWAP nu_p = 0.9, gamma 3.3, sigma_F = 0.04, "
+          f"{n} trajectories x {periods} periods on {threads} threads: {dt:.1f} s "
+          f"({dt * 1e5 / n:.0f} s per 1e5; target <= 300 s on 2 cores); P(capsize) = "
+          f"{float(ds.capsize_probability):.4f} [{float(ds.capsize_probability_lower):.4f}, "
+          f"{float(ds.capsize_probability_upper):.4f}]")
+    return dt
+
+
 def main(argv=None) -> int:
     """Run the benchmark (command line in ``argv``); prints, returns 0."""
     ap = argparse.ArgumentParser(prog="python -m roll.bench", description=__doc__.split("\n\n")[0])
@@ -180,13 +212,19 @@ def main(argv=None) -> int:
     ap.add_argument("--limit", default=os.environ.get("ROLL_BENCH_LIMIT", str(DEFAULT_LIMIT)),
                     help="the C reference limit.py of the performance issue (default: "
                          "../shared/bench/limit.py beside the repository)")
-    ap.add_argument("--sea-sigma", type=float, default=None,
-                    help="sigma_F of the irregular-sea comparison (default a / sqrt 2)")
+    ap.add_argument("--sea-sigma", default="0.02,0.0707",
+                    help="comma-separated sigma_F of the irregular-sea comparison "
+                         "(default 0.02,0.0707)")
     ap.add_argument("--sea-components", type=int, default=256,
                     help="components K of the sea (default 256)")
     ap.add_argument("--sea-chunk", type=int, default=256,
                     help="trajectories per chunk of the sea comparison (0: skip it)")
+    ap.add_argument("--mc", type=int, default=0,
+                    help="trajectories of the Monte Carlo throughput run (0: skip it)")
+    ap.add_argument("--mc-threads", type=int, default=2,
+                    help="threads of the Monte Carlo throughput run (default 2)")
     args = ap.parse_args(argv)
+    sigmas = [float(v) for v in str(args.sea_sigma).split(",") if v.strip()]
     limit, why = load_limit(args.limit)
     elastic_rate = None
     N = 128
@@ -237,8 +275,7 @@ def main(argv=None) -> int:
                       f"{t_l:.3f} s: ratio C/lanes = {t_c / t_l:.2f} (target >= 0.8)")
         elif elastic_rate is not None:
             print(f"  lanes rate / elastic's: {one / elastic_rate:.2f} (target >= 0.8)")
-        if args.sea_chunk > 0:
-            sigma = args.sea_sigma if args.sea_sigma is not None else P.a / np.sqrt(2.0)
+        for sigma in (sigmas if args.sea_chunk > 0 else []):
             sv = sea_against_harmonic(P, q0, dq0, args.periods, num, lw, sigma,
                                       args.sea_components, args.sea_chunk, args.repeat)
             print(f"  irregular sea (JONSWAP nu_p = {P.nu}, gamma 3.3, sigma_F = {sigma:.4f}, "
@@ -259,6 +296,8 @@ def main(argv=None) -> int:
                   f"{rows['lanes, 1 thread'][1] / tps:8.0f}x, lanes/2 threads "
                   f"{rows['lanes, 2 threads'][1] / tps:8.0f}x per trajectory; "
                   f"capsize flags agree on {np.mean(caps == ref.capsized[idx]):.2f} of the subset")
+    if args.mc > 0:
+        monte_carlo_throughput(args.mc, args.mc_threads)
     return 0
 
 

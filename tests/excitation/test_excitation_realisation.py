@@ -33,45 +33,72 @@ def test_non_integer_or_negative_seed_refused(seed):
     assert err.value.key == "seed"
 
 
-def test_components_fill_their_bins():
-    comp = R.components(SEA, 3, 5, 128)
+def test_components_lie_on_the_record_grid():
+    """nu_k = k dnu, dnu = 2 pi / T_rec, every bin of the band, at least n_components of
+    them; the record is at least the exposure; amp_k = sqrt(2 S dnu); the variance
+    sum amp^2 / 2 is the Riemann sum of S_F (the same for every trajectory)."""
+    n_per, n_steps = 20.0, 64
+    comp = R.components(SEA, 3, 5, 128, n_per, n_steps)
+    m = R.record_length(SEA, n_per, n_steps, 128)
+    delta = R.step_size(0.9, n_steps) / 2
+    assert m >= 2 * 20 * 64 + 1 and m * delta >= n_per * 2 * np.pi / 0.9
+    dnu = 2 * np.pi / (m * delta)
+    k = comp.nu / dnu
+    np.testing.assert_allclose(k, np.round(k), rtol=0, atol=1e-9)
     lo, hi = SEA.band
-    dnu = (hi - lo) / 128
-    k = np.floor((comp.nu - lo) / dnu)
-    assert np.array_equal(k, np.broadcast_to(np.arange(128), k.shape))
+    assert comp.nu.shape[1] >= 128 and np.all(np.diff(np.round(k), axis=1) == 1)
+    assert comp.nu[0, 0] - dnu < lo <= comp.nu[0, 0] and comp.nu[0, -1] <= hi < comp.nu[0, -1] + dnu
+    assert np.array_equal(comp.nu, np.broadcast_to(comp.nu[0], comp.nu.shape))
     np.testing.assert_allclose(comp.amp, np.sqrt(2 * SEA.density(comp.nu) * dnu), rtol=1e-15)
     assert np.all((comp.phase >= 0) & (comp.phase < 2 * np.pi))
-    # the realisation's variance sum amp^2 / 2 is a stratified estimate of sigma_F^2:
-    # with K = 256 its relative spread is 0.9 % (measured: 2.4 % at K = 128, 0.3 % at 512)
-    comp = R.components(SEA, 3, 400, 256)
+    assert len({tuple(row) for row in comp.phase}) == 5
     var = 0.5 * np.sum(comp.amp**2, axis=1) / 0.05**2 - 1.0
-    assert abs(var.mean()) < 2e-3 and np.max(np.abs(var)) < 0.04
+    assert np.max(np.abs(var)) < 2e-3  # measured -2.3e-4 (K = 257)
 
 
 def test_table_equals_the_exact_sum_at_the_grid_points():
+    """One inverse FFT per trajectory: F itself at the grid points (measured 2e-14, the
+    rounding of the cosine sums at tau ~ 1400), one whole period of the record."""
     tab = R.forcing_table(SEA, 9, [0, 1], 200.0, steps_per_period=128, n_components=256)
-    assert tab.shape == (2, 2 * 200 * 128 + 1)
+    m = R.record_length(SEA, 200.0, 128, 256)
+    assert tab.shape == (2, m) and m >= 2 * 200 * 128 + 1
     h = R.step_size(0.9, 128)
-    comp = R.components(SEA, 9, [0, 1], 256)
+    comp = R.components(SEA, 9, [0, 1], 256, 200.0, 128)
+    j = np.arange(0, m, 7)
     for i in range(2):
-        exact = R.forcing_at(_one(comp, i), np.arange(tab.shape[1]) * (h / 2))
-        assert np.max(np.abs(tab[i] - exact)) < 1e-12
+        exact = R.forcing_at(_one(comp, i), j * (h / 2))
+        assert np.max(np.abs(tab[i, j] - exact)) < 1e-12
+        # periodic: F((M + j) h / 2) is the row's F(j h / 2)
+        assert np.max(np.abs(R.forcing_at(_one(comp, i), (m + j[:50]) * (h / 2))
+                             - tab[i, j[:50]])) < 1e-12
 
 
 def test_interpolation_inside_a_step_is_within_the_bound():
-    n_per, n = 20.0, 128
-    tab = R.forcing_table(SEA, 5, [3], n_per, steps_per_period=n, n_components=256)[0]
-    h = R.step_size(0.9, n)
-    c = _one(R.components(SEA, 5, [3], 256), 0)
-    tau = np.random.default_rng(0).uniform(h, (tab.size - 3) * h / 2, 20000)
-    err = np.max(np.abs(R.interpolate_table(tab, h, tau) - R.forcing_at(c, tau)))
-    bound = R.interpolation_bound(c, h)
-    assert err <= bound
-    assert err > 0.05 * bound  # the bound is not vacuous (measured ratio ~ 0.2)
-    # fourth order: halving h divides the error by ~16
-    tab2 = R.forcing_table(SEA, 5, [3], n_per, steps_per_period=2 * n, n_components=256)[0]
-    err2 = np.max(np.abs(R.interpolate_table(tab2, h / 2, tau) - R.forcing_at(c, tau)))
-    assert 10.0 < err / err2 < 22.0
+    """The kernels' 11-point interpolant: within its bound, the bound not vacuous
+    (measured ratio 0.24 at N = 32), eleventh order (halving h divides the error by
+    ~2^11: measured 1830), at N = 128 at rounding level (2.5e-15), and the numba
+    kernel's value equal to this numpy reference to rounding (measured 2.8e-15)."""
+    from roll.integrate.forcing import table_value
+
+    errs = {}
+    for n in (32, 64, 128):
+        tab = R.forcing_table(SEA, 5, [3], 20.0, steps_per_period=n, n_components=256)[0]
+        h = R.step_size(0.9, n)
+        c = _one(R.components(SEA, 5, [3], 256, 20.0, n), 0)
+        tau = np.random.default_rng(0).uniform(0.0, 20 * 2 * np.pi / 0.9, 20000)
+        got = R.interpolate_table(tab, h, tau)
+        errs[n] = np.max(np.abs(got - R.forcing_at(c, tau)))
+        if n == 32:
+            bound = R.interpolation_bound(c.nu, c.amp, h)
+            assert 0.05 * bound < errs[n] <= bound
+        step = np.floor(tau[:2000] / h).astype(int)
+        kern = np.array([table_value(tab, s, t - s * h, h) for s, t in zip(step, tau)])
+        assert np.max(np.abs(kern - got[:2000])) < 1e-14
+        for s in (0, 1, 7, tab.size // 2 - 1):  # the step's grid values, bit for bit
+            assert [table_value(tab, s, o, h) for o in (0.0, 0.5 * h, h)] == list(
+                tab[[2 * s, 2 * s + 1, (2 * s + 2) % tab.size]])
+    assert 1000.0 < errs[32] / errs[64] < 4000.0
+    assert errs[128] < 1e-14
 
 
 @pytest.mark.parametrize("name,gamma", [("pierson_moskowitz", 1.0), ("jonswap", 3.3)])

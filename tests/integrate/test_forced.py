@@ -32,11 +32,12 @@ def _starts(params, n, seed=3):
 
 
 def _sine_forcing(params, n, periods, numerics=NUM):
-    """a sin(nu tau) as a table (a times run_batch's sine table, repeated) and as one
-    component (a cos(nu tau - pi/2))."""
+    """a sin(nu tau) as a table (a times run_batch's sine table, repeated over one
+    period more than the run: a row of whole periods, periodic as the kernels'
+    interpolation needs) and as one component (a cos(nu tau - pi/2))."""
     _, n_steps = forced_grid(params, periods, numerics)
     N = n_steps // periods
-    row = params.a * sine_table(N)[np.arange(2 * n_steps + 1) % (2 * N)]
+    row = params.a * sine_table(N)[np.arange(2 * n_steps + 2 * N) % (2 * N)]
     table = np.tile(row, (n, 1))
     return ForcedExcitation(table, np.full((n, 1), params.nu), np.full((n, 1), params.a),
                             np.full((n, 1), -0.5 * math.pi))
@@ -86,12 +87,12 @@ def test_sine_table_reproduces_run_batch(model):
 @pytest.mark.parametrize("model", MODELS)
 def test_lanes_equal_scalar_on_an_irregular_sea(model):
     """Lane kernel (widths 16, 24, 64; 1 and all threads) and scalar kernel give the
-    same bits on a JONSWAP sea (sigma_F = 0.06, K = 64, 20 periods); the sea
-    produces impacts in every model and capsizes in all but eqdamp-like damping."""
+    same bits on a JONSWAP sea (sigma_F = 0.06, K >= 64, 20 periods); the sea (seed 6)
+    produces impacts and capsizes in every model (eqdamp, the most damped, 2 of 100)."""
     P = _params(model)
     n = 100
     q0, dq0 = _starts(P, n)
-    fe = ForcedExcitation.from_sea(SEA, 5, n, P, 20, NUM, n_components=64)
+    fe = ForcedExcitation.from_sea(SEA, 6, n, P, 20, NUM, n_components=64)
     ref = forced_batch(P, q0, dq0, fe, 20, NUM, kernel="scalar")
     assert ref.n_impacts.sum() > 100 and ref.capsized.sum() >= 1
     for width, threads in ((16, 1), (24, 1), (64, numba.config.NUMBA_NUM_THREADS)):
@@ -116,8 +117,8 @@ def test_results_do_not_depend_on_chunking():
 @pytest.mark.parametrize("model", ["elastic", "rk"])
 def test_impacts_inside_a_step_lie_on_the_barrier(model):
     """The first impact of each trajectory under a sea: the RK4 substep from the grid
-    state before it to the located time, with the exact in-step forcing, ends on the
-    barrier to 1e-12, and the time converges at fourth order under grid refinement
+    state before it to the located time, with the kernels' in-step forcing (the
+    interpolated table, within 1e-14 of the exact sum), ends on the barrier to 1e-12, and the time converges at fourth order under grid refinement
     (error against 8x finer: halving h divides it by > 8; a forcing misplaced inside
     the step would leave an O(h) error)."""
     P = _params(model)
@@ -147,7 +148,7 @@ def test_impacts_inside_a_step_lie_on_the_barrier(model):
         assert theta < h
         _, _, x0, x1, mode = rec.dense[step]
         mode = int(mode)
-        comp = (fe.nu[i], fe.amp[i], fe.phase[i])
+        comp = (fe.table[i], np.empty(0), np.empty(0))  # the kernels' in-step forcing
         k0, k1 = rhs(P.model_id, mode, x0, x1, fe.table[i, 2 * step], p)
         c0, c1, c2 = surface_coeffs(P.model_id, mode, 0, n_surfaces(P.model_id), p)
         g = switching_after(theta, (P.model_id, mode, x0, x1, k0, k1, c0, c1, c2, step, 0.0,

@@ -25,10 +25,14 @@ import numpy as np
 from numba import njit, prange
 
 from roll.integrate.batch import DEFAULT_LANE_WIDTH, KERNELS, set_threads
+from roll.excitation.realisation import interpolation_bound
 from roll.integrate.kernel import initial_state, integrate_kernel
 from roll.integrate.lanes import lanes_kernel
 from roll.models import kernel_params, to_physical
 from roll.params import P_A, Numerics, ParameterError, RollParams, check_periods
+
+#: Largest in-step interpolation bound admitted, relative to max(1, sum amp_k).
+INTERPOLATION_TOL = 1e-10
 
 __all__ = ["ForcedExcitation", "ForcedResult", "ForcedRecord", "forced_grid", "forced_batch",
            "forced_record", "pad_arrivals"]
@@ -36,10 +40,12 @@ __all__ = ["ForcedExcitation", "ForcedResult", "ForcedRecord", "forced_grid", "f
 
 @dataclass(frozen=True)
 class ForcedExcitation:
-    """The forcing of n trajectories: ``table`` (n, 2 n_steps + 1), F_i on the
-    half-step grid tau_j = j h / 2 (:func:`forced_grid`), and the components
-    ``nu``, ``amp``, ``phase`` (n, K) with F_i(tau) = sum_k amp cos(nu tau + phase),
-    summed exactly inside a step at an event; optional ice impulses ``ice_times``
+    """The forcing of n trajectories: ``table`` (n, R), F_i on the half-step grid
+    tau_j = j h / 2 (:func:`forced_grid`), j = 0 .. R - 1, R >= 2 n_steps + 1, one whole
+    period of trajectory i's record (the kernels interpolate it inside a step, with
+    the nodes taken modulo R), and the components ``nu``, ``amp``, ``phase`` (n, K)
+    with F_i(tau) = sum_k amp cos(nu tau + phase), against which the table and the
+    interpolation bound are checked; optional ice impulses ``ice_times``
     and ``ice_J`` (n, M), arrival times in tau (sorted per row, >= 0) and jumps of q',
     NaN-padded at the end of each row.  Checked by :func:`forced_batch`."""
 
@@ -52,20 +58,24 @@ class ForcedExcitation:
 
     @classmethod
     def from_sea(cls, spectrum, seed: int, trajectories, params: RollParams, periods: int,
-                 numerics: Numerics = Numerics(), n_components: int = 256, ice=None):
+                 numerics: Numerics = Numerics(), n_components: int = 256, ice=None,
+                 workers: int = 1):
         """A random-phase sea (:mod:`roll.excitation.realisation`) on the grid of
         :func:`forced_batch` (``params.nu`` must equal ``spectrum.nu_p``), with the
         Poisson impulses of ``ice`` (a :class:`roll.excitation.ice.IceLoads`, from the
-        same seed's ice streams) if given."""
+        same seed's ice streams) if given; ``n_components`` is the least number of
+        components (the record is at least the exposure, :func:`roll.excitation.
+        realisation.record_length`); ``workers`` threads for the FFTs."""
         from roll.excitation import ice as ice_mod, realisation  # noqa: PLC0415
 
         if abs(params.nu - spectrum.nu_p) > 1e-12 * spectrum.nu_p:
             raise ParameterError(f"params.nu = {params.nu} must equal the spectrum's nu_p = "
                                  f"{spectrum.nu_p} (the grid is h = 2 pi / nu_p / N)", "nu")
         n_eff = numerics.effective_steps(params)
-        comp = realisation.components(spectrum, seed, trajectories, n_components)
+        comp = realisation.components(spectrum, seed, trajectories, n_components, periods,
+                                      n_eff)
         table = realisation.forcing_table(spectrum, seed, trajectories, periods, n_eff,
-                                          n_components)
+                                          n_components, workers)
         if ice is None:
             return cls(table, comp.nu, comp.amp, comp.phase)
         h, n_steps = forced_grid(params, periods, numerics)
@@ -119,7 +129,7 @@ class ForcedRecord:
 
 def forced_grid(params: RollParams, periods: int, numerics: Numerics = Numerics()):
     """(h, n_steps) of a forced run: h = (2 pi / params.nu) / N_eff, n_steps =
-    periods N_eff (N_eff from the step guard); the table has 2 n_steps + 1 columns."""
+    periods N_eff (N_eff from the step guard); the table has R >= 2 n_steps + 1 columns."""
     periods = check_periods("periods", periods, 1)
     n_eff = numerics.effective_steps(params)
     return 2.0 * math.pi / params.nu / n_eff, periods * n_eff
@@ -139,7 +149,11 @@ def _check_forcing(forcing, n, n_steps, h):
     if not isinstance(forcing, ForcedExcitation):
         raise ParameterError(f"forcing must be a ForcedExcitation, got "
                              f"{type(forcing).__name__}", "forcing")
-    table = _float_array("forcing.table", forcing.table, (n, 2 * n_steps + 1))
+    table = np.asarray(forcing.table)
+    if table.ndim != 2 or table.shape[0] != n or table.shape[1] < 2 * n_steps + 1:
+        raise ParameterError(f"forcing.table must have shape (n, R) = ({n}, R >= "
+                             f"{2 * n_steps + 1}), got {table.shape}", "forcing.table")
+    table = _float_array("forcing.table", table, table.shape)
     nu = np.ascontiguousarray(forcing.nu, dtype=float)
     if nu.ndim != 2 or nu.shape[0] != n or nu.shape[1] < 1:
         raise ParameterError(f"forcing.nu must have shape (n, K) = ({n}, K >= 1), got "
@@ -149,16 +163,25 @@ def _check_forcing(forcing, n, n_steps, h):
     phase = _float_array("forcing.phase", forcing.phase, nu.shape)
     # the table and the components must describe the same F on the same grid
     scale = 1e-9 * np.maximum(1.0, np.sum(np.abs(amp), axis=1))
-    for j, tau in ((0, 0.0), (2 * n_steps, n_steps * h)):
+    # ... and the row one whole period of it (F(R h / 2) = F(0): the kernels wrap)
+    R = table.shape[1]
+    for j, tau in ((0, 0.0), (2 * n_steps, n_steps * h), (R, 0.5 * R * h)):
         f = np.sum(amp * np.cos(nu * tau + phase), axis=1)
-        bad = np.abs(f - table[:, j]) > scale
+        bad = np.abs(f - table[:, j % R]) > scale
         if np.any(bad):
             i = int(np.argmax(bad))
-            raise ParameterError(f"forcing.table[{i}, {j}] = {table[i, j]!r} differs from the "
-                                 f"components' sum {f[i]!r} at tau = {tau}: the table must be "
-                                 f"F on tau_j = j h / 2, h = {h!r}", "forcing.table")
+            raise ParameterError(f"forcing.table[{i}, {j % R}] = {table[i, j % R]!r} differs "
+                                 f"from the components' sum {f[i]!r} at tau = {tau}: the table "
+                                 f"must be one period of F on tau_j = j h / 2, h = {h!r}",
+                                 "forcing.table")
+    bound = interpolation_bound(nu, amp, h) / np.maximum(1.0, np.sum(np.abs(amp), axis=1))
+    if np.any(bound > INTERPOLATION_TOL):
+        raise ParameterError(f"the step h = {h:.4g} is too long for the sea's band: the "
+                             f"in-step interpolation bound {np.max(bound):.1e} exceeds "
+                             f"{INTERPOLATION_TOL:g} (relative to max(1, sum amp)); raise "
+                             "steps_per_period", "steps_per_period")
     ice_t, ice_j, ice_n = _check_ice(forcing, n)
-    return table, nu, amp, phase, ice_t, ice_j, ice_n
+    return table, ice_t, ice_j, ice_n
 
 
 def _check_ice(forcing, n):
@@ -192,18 +215,17 @@ def _check_ice(forcing, n):
 
 
 @njit(parallel=True, cache=True)
-def _forced_scalar(model, p, q0s, dq0s, n_steps, N, table, nu, amp, phase, ice_t, ice_j,
-                   ice_n, max_events, status, tau_end, n_imp, final):
+def _forced_scalar(model, p, q0s, dq0s, n_steps, N, table, ice_t, ice_j, ice_n, max_events,
+                   status, tau_end, n_imp, final):
     """The scalar kernel, one trajectory per ``prange`` iteration, each with its own
-    table row and components."""
+    table row and impulses."""
     for i in prange(q0s.shape[0]):
         mode, x0, x1 = initial_state(model, q0s[i], dq0s[i], p)
         none2 = np.empty((0, 2))
         none1 = np.empty(0)
         out = integrate_kernel(model, p, mode, x0, x1, n_steps, N, table[i], none2, none1,
                                none1, none1, np.empty((0, 5)), max_events,
-                               (nu[i], amp[i], phase[i], ice_t[i, :ice_n[i]],
-                                ice_j[i, :ice_n[i]]))
+                               (table[i], ice_t[i, :ice_n[i]], ice_j[i, :ice_n[i]]))
         status[i] = out[0]
         tau_end[i] = out[1]
         n_imp[i] = out[5]
@@ -221,9 +243,10 @@ def forced_batch(params: RollParams, q0, dq0, forcing: ForcedExcitation, periods
 
     Everything is checked before any work (one :class:`ParameterError` naming the
     key): ``kernel`` in ("lanes", "scalar"), ``periods`` in [1, 1e6], q0 in
-    [q_i, q_capsize), ``forcing.table`` of shape (n, 2 n_steps + 1) with n_steps from
+    [q_i, q_capsize), ``forcing.table`` of shape (n, R >= 2 n_steps + 1) with n_steps from
     :func:`forced_grid`, ``forcing.nu/amp/phase`` of one shape (n, K), all finite,
-    and the table equal to the components' sum at its first and last point."""
+    the table equal to the components' sum at its first and last point, and the
+    in-step interpolation bound below INTERPOLATION_TOL."""
     if kernel not in KERNELS:
         raise ParameterError(f"kernel = {kernel!r} is not one of {KERNELS}", "kernel")
     check_periods("lane_width", lane_width, 1, 4096)
@@ -282,7 +305,7 @@ def forced_record(params: RollParams, q0: float, dq0: float, forcing: ForcedExci
     one = ForcedExcitation(*(None if a is None else np.asarray(a)[row:row + 1] for a in
                              (forcing.table, forcing.nu, forcing.amp, forcing.phase,
                               forcing.ice_times, forcing.ice_J)))
-    table, nu, amp, phase, ice_t, ice_j, ice_n = _check_forcing(one, 1, n_steps, h)
+    table, ice_t, ice_j, ice_n = _check_forcing(one, 1, n_steps, h)
     N = n_steps // periods
     p = list(kernel_params(params))
     p[P_A] = 1.0
@@ -293,7 +316,7 @@ def forced_record(params: RollParams, q0: float, dq0: float, forcing: ForcedExci
     out = integrate_kernel(params.model_id, p, mode, x0, x1, n_steps, N, table[0],
                            np.empty((0, 2)), imp_t, imp_pre, imp_post, dense,
                            numerics.max_events_per_step,
-                           (nu[0], amp[0], phase[0], ice_t[0, :ice_n[0]], ice_j[0, :ice_n[0]]))
+                           (table[0], ice_t[0, :ice_n[0]], ice_j[0, :ice_n[0]]))
     k = min(int(out[5]), cap)
     return ForcedRecord(int(out[0]), float(out[1]), int(out[5]), imp_t[:k], imp_pre[:k],
                         imp_post[:k], np.arange(dense.shape[0]) * (stride * h), dense)

@@ -111,9 +111,9 @@ def advance_step(model, p, n, N, table, ist, fst, imp_t, imp_pre, imp_post, max_
     ``ist``/``fst`` hold (mode, stuck, n_impacts, n_sticks, n_events, status) and
     (x0, x1, first RK stage at x, stuck time, tau_end); they are updated in place.
     ``table``/``comp``: the forcing source (:mod:`roll.integrate.forcing`): the
-    one-period sine table and None (harmonic), or the trajectory's forcing table
-    row (2 n_steps + 1 values) and (nu_k, amp_k, phase_k, ice times t_m, ice J_m),
-    each ice arrival a forced event inside its step.
+    one-period sine table and None (harmonic), or the trajectory's periodic forcing
+    table row and (that row, ice times t_m, ice J_m), each ice arrival a forced
+    event inside its step.
     """
     h = 2.0 * math.pi / p[P_NU] / N
     nu = p[P_NU]
@@ -135,7 +135,7 @@ def advance_step(model, p, n, N, table, ist, fst, imp_t, imp_pre, imp_post, max_
     ia = 0  # ice arrivals of this step: [ia, ia_end) (forced runs)
     ia_end = 0
     if comp is not None:
-        ia, ia_end = arrivals_in_step(comp[3], n_mod, h)
+        ia, ia_end = arrivals_in_step(comp[1], n_mod, h)
     ev_this_step = 0
     status = STATUS_OK
     while off < h:
@@ -164,12 +164,12 @@ def advance_step(model, p, n, N, table, ist, fst, imp_t, imp_pre, imp_post, max_
             if comp is not None:
                 # ice while stuck: the first impulse away from the barrier releases
                 while ia < ia_end:
-                    ta = min(comp[3][ia] - n_mod * h, h)
+                    ta = min(comp[1][ia] - n_mod * h, h)
                     if ta >= t_rel:
                         break
                     ia += 1
-                    if comp[4][ia - 1] > 0.0 and ta >= off:
-                        kick = comp[4][ia - 1]
+                    if comp[2][ia - 1] > 0.0 and ta >= off:
+                        kick = comp[2][ia - 1]
                         t_rel = ta
                         stays = False
                         break
@@ -235,7 +235,7 @@ def advance_step(model, p, n, N, table, ist, fst, imp_t, imp_pre, imp_post, max_
         if comp is not None:
             # the next ice arrival is a forced event if it comes first
             if ia < ia_end:
-                ta = max(min(comp[3][ia] - n_mod * h, h) - off, 0.0)
+                ta = max(min(comp[1][ia] - n_mod * h, h) - off, 0.0)
                 if ta <= best_t:
                     best_t = ta
                     ice_now = True
@@ -254,7 +254,7 @@ def advance_step(model, p, n, N, table, ist, fst, imp_t, imp_pre, imp_post, max_
         if comp is not None:
             if ice_now:
                 sv = forcing_value(comp, n_mod, off, h, nu) if off < h else s_end
-                mode, x0, x1 = kicked(model, mode, x0, x1, comp[4][ia], sv, p)
+                mode, x0, x1 = kicked(model, mode, x0, x1, comp[2][ia], sv, p)
                 ia += 1
                 k10, k11 = M.rhs(model, mode, x0, x1, sv, p)
                 continue

@@ -272,14 +272,16 @@ def _run_block(model, p, q0s, dq0s, order, start, stop, stride, n_steps, N, tabl
     only around slow-path steps and at period boundaries.
 
     ``forcing`` None: the harmonic forcing of the sine ``table``.  Else
-    (table, nu, amp, phase, ice_t, ice_J, ice_n), C-contiguous: (n, 2 n_steps + 1),
-    three (n, K), two (n, M) (row i's first ice_n[i] arrivals, sorted) and (n,):
+    (table, ice_t, ice_J, ice_n), C-contiguous: (n, R) (each row one period of the
+    trajectory's record, R >= 2 n_steps + 1), two (n, M) (row i's first ice_n[i] arrivals,
+    sorted) and (n,):
     trajectory i's own forcing (:mod:`roll.integrate.forcing`); numba compiles the
     two as separate variants (``forcing is None`` is pruned at compile time).  At
     each period boundary every lane's table index is set (``lane_base``), and before
     each chunk step the chunk's two W-vectors of stage values F[2n + 1], F[2n + 2]
     are gathered into its FLD_F2/FLD_F3 fields, so that the fast path's loads are
-    contiguous and provably unaliased.  A lane whose next ice arrival (``ice_abs``,
+    contiguous and provably unaliased.  (A block buffer laid out (stage, lane),
+    filled once a period, was measured slower: the copies, not memory, cost.)  A lane whose next ice arrival (``ice_abs``,
     a block step; ``ice_min`` per chunk skips the test) falls in the step takes the
     slow path, where the scalar step applies it."""
     _prefer_wide_vectors()
@@ -316,12 +318,11 @@ def _run_block(model, p, q0s, dq0s, order, start, stop, stride, n_steps, N, tabl
     lane_base = np.zeros(Lp, np.int64)  # lane's table index at the period's start
     if forcing is None:
         R = 0
-        K = 0
         MI = 0
     else:
         R = forcing[0].shape[1]
-        K = forcing[1].shape[1]
-        MI = forcing[4].shape[1]
+        MI = forcing[1].shape[1]
+
     nxt = start
     n_active = 0
     n_live_ch = nch  # chunks holding live lanes
@@ -385,8 +386,8 @@ def _run_block(model, p, q0s, dq0s, order, start, stop, stride, n_steps, N, tabl
                         ftab = _unowned(forcing[0])
                         init_state(model, p, m0, a0, a1, ftab[i * R:(i + 1) * R],
                                    ist_v[6 * l:6 * l + 6], fst_v[6 * l:6 * l + 6])
-                        ice_abs[l] = nb + _next_ice(_unowned(forcing[4])[i * MI:i * MI
-                                                                         + forcing[6][i]],
+                        ice_abs[l] = nb + _next_ice(_unowned(forcing[1])[i * MI:i * MI
+                                                                         + forcing[3][i]],
                                                     0, H)
                     S[_at(l, FLD_MODE)] = ist[l, I_MODE]
                     S[_at(l, cur)] = fst[l, F_X0]
@@ -505,16 +506,12 @@ def _run_block(model, p, q0s, dq0s, order, start, stop, stride, n_steps, N, tabl
                     else:
                         i = lane_traj[l]
                         ftab = _unowned(forcing[0])
-                        cnu = _unowned(forcing[1])
-                        camp = _unowned(forcing[2])
-                        cph = _unowned(forcing[3])
-                        ice_t = _unowned(forcing[4])[i * MI:i * MI + forcing[6][i]]
-                        ice_j = _unowned(forcing[5])[i * MI:i * MI + forcing[6][i]]
+                        ice_t = _unowned(forcing[1])[i * MI:i * MI + forcing[3][i]]
+                        ice_j = _unowned(forcing[2])[i * MI:i * MI + forcing[3][i]]
                         ln = nb - lane_n0[l]
-                        advance_step(model, p, ln, N, ftab[i * R:(i + 1) * R],
-                                     ist1, fst1, none, none, none, max_events,
-                                     (cnu[i * K:(i + 1) * K], camp[i * K:(i + 1) * K],
-                                      cph[i * K:(i + 1) * K], ice_t, ice_j))
+                        row = ftab[i * R:(i + 1) * R]
+                        advance_step(model, p, ln, N, row, ist1, fst1, none, none, none,
+                                     max_events, (row, ice_t, ice_j))
                         if ice_abs[l] == nb:
                             ice_abs[l] = lane_n0[l] + _next_ice(ice_t, ln + 1, H)
                             ice_min[c] = _chunk_min(ice_abs, c)
