@@ -32,6 +32,7 @@ include: "workflow/rules/bifurcation.smk"
 include: "workflow/rules/eqdamp.smk"
 include: "workflow/rules/experiment.smk"
 include: "workflow/rules/integrity.smk"
+include: "workflow/rules/random_seas.smk"
 include: "workflow/rules/report.smk"
 include: "workflow/rules/collect.smk"
 
@@ -50,5 +51,6 @@ rule all:
         EQDAMP_TARGETS,
         EXPERIMENT_TARGETS,
         INTEGRITY_TARGETS,
+        RANDOM_SEAS_TARGETS,
         REPORT_TARGETS,
     default_target: True

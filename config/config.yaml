@@ -566,3 +566,50 @@ integrity:
     attractor_basins_model2_nu1.2: {kind: basins, case: model2_nu1.2_e0.8, a: [0.04, 0.096, 0.104, 0.12, 0.136, 0.144], thesis: "I.19"}
     integrity_run_length: {kind: run_length, thesis: "I.11"}
     integrity_resolution: {kind: resolution, thesis: "I.12"}
+
+# Beyond the thesis (issue 20, the thesis's For Future Research): Monte Carlo capsize
+# probability in an irregular beam sea and under Poisson ice impulses, every impact
+# model, with 95 % intervals (workflow/rules/random_seas.smk, docs/random_seas_stage.md).
+# Sized by trajectory x periods (an upper bound: no trajectory stopping early), not by
+# today's kernel speed: 27 sweep points x 1e4 realisations x 50 peak periods = 1.35e7,
+# the forcing sample 64 x 200 = 1.3e4, the first passage 1000 x 600 x 3 cases = 1.8e6
+# (at 64 steps per period): 1.53e7 in all, the stage's share of the 15-minute `snakemake -j2 all`.
+# Smallest resolved probability of every sweep: 3.8e-4 (Wilson upper end at 0 of 1e4).
+# Paper size (1e5 per point, 200 periods, the full sweeps) in config/paper.yaml.
+random_seas:
+  threads: 1
+  chunks: 1               # > 1: each sweep in that many trajectory chunks (SLURM), then gathered
+  seed: 20122012
+  n: 10000
+  periods: 50
+  start: rest
+  n_components: 256
+  spectrum: {name: jonswap, nu_p: 0.94, gamma: 3.3, sigma_f: 0.05}
+  model: {model: model2, e: 0.8}
+  ice: {rate: 0.5, mean: 0.1, distribution: exponential, sign: both}
+  sweeps:
+    sigma: {nu_p: [0.88, 0.94, 1.2], sigma_f: [0.03, 0.045, 0.06]}   # 9 points
+    ice_rate: {rate: [0.25, 0.5, 1.0]}                              # 3 (calm sea)
+    ice_mean: {mean: [0.05, 0.1, 0.2]}                              # 3 (calm sea)
+    models: {models: [elastic, model1, model2, rk, eqdamp], e: [0.8, 1.0]}  # 4 + 5 (elastic at e = 1)
+    eqdamp: {models: [eqdamp, model2, rk], e: [0.6]}                # 3 (+ the models' e = 0.8, 1)
+  forcing: {records: 64, periods: 200, segment_periods: 32}
+  first_passage:           # docs/first_passage.md: a band that covers the free orbit's frequency up to 0.999 H_c
+    spectrum: {name: pierson_moskowitz, nu_p: 0.6, gamma: 1.0, sigma_f: 0.02}
+    zeta: 0.002
+    qi: -0.6
+    restitution: [1.0, 0.95]
+    n: 1000                # interval half-width ~4 % (docs/first_passage.md); 10000 in paper.yaml
+    max_periods: 600       # censored fraction 0 at n = 4000 (mean passage ~50-100 T_p)
+    steps_per_period: 64
+    n_components: 512
+    seed: 20122012
+  figures:
+    random_seas_forcing: {kind: forcing, thesis: "R.1"}
+    random_seas_sigma: {kind: probability, thesis: "R.2"}
+    random_seas_survival: {kind: survival, sweep: sigma_nu0.94, thesis: "R.3"}
+    random_seas_models: {kind: models, thesis: "R.4"}
+    random_seas_eqdamp: {kind: eqdamp, thesis: "R.5"}
+    random_seas_ice: {kind: ice, thesis: "R.6"}
+    random_seas_convergence: {kind: convergence, sweep: sigma_nu0.94, point: 0.045, n: [100, 1000, 10000], thesis: "R.7"}
+    random_seas_first_passage: {kind: first_passage, thesis: "R.8"}

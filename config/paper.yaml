@@ -117,3 +117,19 @@ integrity:
   nu_sweeps:
     - {model: elastic, e: 1.0, a: 0.08, nu_min: 0.6, nu_max: 1.4, nu_step: 0.01}
   resolution: {model: elastic, e: 1.0, nu: 0.88, a: [0.06, 0.1, 0.13, 0.16], n: [51, 101, 201, 401]}
+
+# 1e5 realisations per point, 200 peak periods, the full sweeps; smallest resolved
+# probability of every sweep 3.8e-5.  Set chunks to fan the sweeps out over SLURM.
+random_seas:
+  n: 100000
+  periods: 200
+  sweeps:
+    sigma: {nu_p: [0.88, 0.94, 1.2], sigma_f: [0.015, 0.02, 0.025, 0.03, 0.035, 0.04, 0.05, 0.06]}
+    ice_rate: {rate: [0.05, 0.1, 0.25, 0.5, 1.0, 2.0], on_sea: true}
+    ice_mean: {mean: [0.025, 0.05, 0.1, 0.15, 0.2, 0.3], on_sea: true}
+    models: {models: [elastic, model1, model2, rk, eqdamp], e: [0.8, 1.0]}
+    eqdamp: {models: [eqdamp, model2, rk], e: [0.6, 0.7, 0.75, 0.85, 0.9, 0.95]}
+  forcing: {records: 256, periods: 1000, segment_periods: 32}
+  first_passage: {n: 10000, max_periods: 600}   # interval half-width ~1.4 %; about 3 min on one core
+  figures:
+    random_seas_convergence: {point: 0.03, n: [1000, 10000, 100000]}

@@ -142,3 +142,20 @@ integrity:
   figures:  # dicts merge over config.yaml's: every figure is listed, the basins at smoke amplitudes
     attractor_basins_elastic_nu0.88: {a: [0.12, 0.24]}
     attractor_basins_model2_nu0.88: {a: [0.12, 0.18]}
+
+# 22 points x 2000 realisations x 5 peak periods, the forcing sample 16 x 64 and the
+# first passage 40 x 60 x 3 cases: 2.3e5 trajectory x periods.
+random_seas:
+  n: 2000
+  periods: 5
+  ice: {rate: 1.0, mean: 0.2}
+  sweeps:
+    sigma: {nu_p: [0.88, 0.94, 1.2], sigma_f: [0.06, 0.1]}
+    ice_rate: {rate: [0.5, 2.0]}
+    ice_mean: {mean: [0.1, 0.3]}
+    models: {models: [elastic, model1, model2, rk, eqdamp], e: [0.8, 1.0]}
+    eqdamp: {models: [eqdamp, model2, rk], e: [0.6]}
+  forcing: {records: 16, periods: 64}
+  first_passage: {n: 200, max_periods: 400}   # 7 s; cannot resolve 10 % (default: n = 1000)
+  figures:
+    random_seas_convergence: {point: 0.1, n: [100, 1000, 2000]}

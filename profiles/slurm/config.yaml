@@ -1,7 +1,8 @@
 # SLURM profile: `snakemake --workflow-profile profiles/slurm all`
 # (needs `pip install -c constraints.txt -e '.[slurm]'`; the plugin queries job
 # states with sacct, so the cluster needs accounting - slurmdbd).
-# Sweeps are split into chunks by config (basins.sf.chunks, basins.map.chunks):
+# Sweeps are split into chunks by config (basins.sf.chunks, basins.map.chunks,
+# random_seas.chunks: the Monte Carlo trajectories of every random-seas sweep):
 # raise them to fan a sweep out over more jobs; chunking never changes results.
 # With 1 chunk a sweep is one job (basin_sweep_sf / map_sweep) and nothing is gathered.
 # Partition: the cluster's default one (marked * by sinfo), or the one named by
@@ -35,6 +36,9 @@ set-resources:
   map_sweep_chunk: {runtime: 120, mem_mb: 1000}
   convergence: {runtime: 60, mem_mb: 1000}
   simulate: {runtime: 10, mem_mb: 500}
+  random_seas_sweep: {runtime: 120, mem_mb: 2000}
+  random_seas_sweep_chunk: {runtime: 60, mem_mb: 2000}
+  first_passage: {runtime: 60, mem_mb: 1000}
 set-threads:
   basin_sweep: 2
   basin_sweep_sf: 2
@@ -42,3 +46,5 @@ set-threads:
   map_sweep: 2
   map_sweep_chunk: 2
   convergence: 2
+  random_seas_sweep: 2
+  random_seas_sweep_chunk: 2

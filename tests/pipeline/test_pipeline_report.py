@@ -41,12 +41,16 @@ def test_every_thesis_figure_has_a_section_and_its_chapter():
     names = [name for _, name, _ in figure_entries(config)]
     assert len(names) > 80
     beyond = [n for s, n, _ in figure_entries(config) if s == "integrity.figures"]
-    assert len(beyond) == 19
+    seas = [n for s, n, _ in figure_entries(config) if s == "random_seas.figures"]
+    assert len(beyond) == 19 and len(seas) == 8
     for name in names:
         sub = RP.figure_subcategory(config, name)
         chapter = RP.figure_category(config, name)
         if name in beyond:  # labels "I.<k>": the figures beyond the thesis (issue 18)
             assert (chapter, sub) == RP.BEYOND, name
+            continue
+        if name in seas:  # labels "R.<k>": random seas and ice (issue 20)
+            assert (chapter, sub) == RP.RANDOM_SEAS, name
             continue
         assert not sub.startswith("Chapter") and chapter == f"Chapter {sub[0]}", (name, sub)
     assert RP.figure_labels(config, "fig3_05") == {"figure": "fig3_05 (Fig. 3.5)"}

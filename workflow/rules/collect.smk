@@ -15,6 +15,7 @@ localrules:
     eqdamp,
     experiment,
     integrity,
+    random_seas,
     replication,
 
 
@@ -64,6 +65,12 @@ rule integrity:
     """Beyond the thesis: attractors, integrity profiles, continuation, their convergence."""
     input:
         INTEGRITY_TARGETS,
+
+
+rule random_seas:
+    """Beyond the thesis: capsize probability in random seas and under ice loads."""
+    input:
+        RANDOM_SEAS_TARGETS,
 
 
 rule replication:

@@ -777,6 +777,206 @@ properties:
           pattern: "^[A-Za-z][A-Za-z0-9_.]{0,60}$"
         additionalProperties:
           $ref: "#/$defs/integrity_figure"
+  random_seas:
+    description: >
+      Beyond the thesis (issue 20, its For Future Research; roll.mapping.capsize_sweep,
+      roll.mapping.capsize_probability; workflow/rules/random_seas.smk): Monte Carlo
+      capsize probability in an irregular beam sea (JONSWAP-shaped S_F) and under
+      Poisson ice impulses for every impact model, with Wilson intervals, survival
+      curves and capsize rates; sweeps against sigma_F, the ice rate and mean |J|, the
+      models at e = 0.8 and 1, the equivalent-damping question of Sec. 4.5 over e; the
+      forcing sample against its target; Monte Carlo against stochastic averaging.
+      Absent: no random-seas targets.
+    type: object
+    additionalProperties: false
+    properties:
+      threads:
+        description: Numba threads of each sweep job.
+        type: integer
+        minimum: 1
+        maximum: 256
+        default: 1
+      chunks:
+        description: >
+          Trajectory chunks per sweep (SLURM fan-out): 1 runs each sweep in one job
+          (rule random_seas_sweep); k > 1 runs k jobs (random_seas_sweep_chunk) and a gather
+          (random_seas_gather) whose result equals the one-job run bit for bit.
+        type: integer
+        minimum: 1
+        maximum: 10000
+        default: 1
+      seed:
+        description: Seed of every point (trajectory i draws sea, ice and start from child i).
+        type: integer
+        minimum: 0
+        maximum: 9223372036854775807
+        default: 20122012
+      n:
+        description: Realisations (trajectories) per point.
+        type: integer
+        minimum: 1
+        maximum: 10000000
+        default: 10000
+      periods:
+        description: Exposure in peak periods T_p = 2 pi / nu_p.
+        type: integer
+        minimum: 1
+        maximum: 100000
+        default: 50
+      start:
+        description: Initial states, upright at rest or uniform in the calm-water safe basin.
+        type: string
+        enum: [rest, basin]
+        default: rest
+      n_components:
+        description: Random-phase components per realisation.
+        type: integer
+        minimum: 8
+        maximum: 65536
+        default: 256
+      level:
+        description: Confidence level of the intervals.
+        type: number
+        minimum: 0.5
+        maximum: 0.9999
+        default: 0.95
+      spectrum: {$ref: "#/$defs/sea_spectrum", default: {}}
+      model:
+        description: The model of the sea and ice sweeps.
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          model: {$ref: "#/$defs/model", default: model2}
+          e: {$ref: "#/$defs/restitution", default: 0.8}
+      ice:
+        description: Poisson ice impulses (jumps of q' by J), rate per peak period.
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          rate: {description: "Arrivals per peak period (lambda).", type: number, minimum: 0, maximum: 1000, default: 0.5}
+          mean: {description: "Mean |J|.", type: number, exclusiveMinimum: 0, maximum: 10, default: 0.1}
+          distribution: {type: string, enum: [exponential, lognormal, constant], default: exponential}
+          sign: {type: string, enum: [positive, negative, both], default: both}
+      sweeps:
+        description: The sweeps (each one NetCDF with a point dimension).
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          sigma:
+            description: P against sigma_F, one sweep per nu_p (model and e of random_seas.model).
+            type: object
+            additionalProperties: false
+            required: [nu_p, sigma_f]
+            properties:
+              nu_p:
+                type: array
+                minItems: 1
+                items: {type: number, minimum: 0.1, maximum: 5}
+              sigma_f:
+                type: array
+                minItems: 1
+                ordered: true
+                items: {type: number, minimum: 0, maximum: 10}
+          ice_rate:
+            description: P against the ice rate lambda (calm sea; on_sea adds the same on the sea).
+            type: object
+            additionalProperties: false
+            required: [rate]
+            properties:
+              rate:
+                type: array
+                minItems: 1
+                ordered: true
+                items: {type: number, minimum: 0, maximum: 1000}
+              on_sea: {type: boolean, default: false}
+          ice_mean:
+            description: P against the mean |J| (calm sea; on_sea adds the same on the sea).
+            type: object
+            additionalProperties: false
+            required: [mean]
+            properties:
+              mean:
+                type: array
+                minItems: 1
+                ordered: true
+                items: {type: number, exclusiveMinimum: 0, maximum: 10}
+              on_sea: {type: boolean, default: false}
+          models:
+            description: Every model on the sea at each e (elastic at e = 1 only).
+            type: object
+            additionalProperties: false
+            required: [models, e]
+            properties:
+              models:
+                type: array
+                minItems: 1
+                items: {$ref: "#/$defs/model"}
+              e:
+                type: array
+                minItems: 1
+                items: {$ref: "#/$defs/restitution"}
+          eqdamp:
+            description: The equivalent-damping question (Sec. 4.5) over e; the figure adds the models sweeps' points.
+            type: object
+            additionalProperties: false
+            required: [e]
+            properties:
+              models:
+                type: array
+                minItems: 1
+                items: {$ref: "#/$defs/model"}
+                default: [eqdamp, model2, rk]
+              e:
+                type: array
+                minItems: 1
+                ordered: true
+                items: {$ref: "#/$defs/restitution"}
+      forcing:
+        description: The forcing sample (a record and the Welch spectrum against S_F).
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          records: {type: integer, minimum: 1, maximum: 100000, default: 64}
+          periods: {type: integer, minimum: 1, maximum: 100000, default: 200}
+          segment_periods: {type: integer, minimum: 1, maximum: 100000, default: 32}
+      first_passage:
+        description: >
+          Monte Carlo mean first-passage time against stochastic averaging
+          (roll.mapping.first_passage); null: not run.
+        type: [object, "null"]
+        additionalProperties: false
+        required: [spectrum, n, max_periods]
+        properties:
+          spectrum: {$ref: "#/$defs/sea_spectrum"}
+          zeta: {type: number, minimum: 0, maximum: 10, default: 0.02}
+          qi: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0, default: -0.4}
+          restitution:
+            type: array
+            minItems: 1
+            items: {$ref: "#/$defs/restitution"}
+            default: [1.0, 0.95]
+          n: {type: integer, minimum: 1, maximum: 10000000}
+          max_periods: {type: integer, minimum: 1, maximum: 1000000}
+          seed: {type: integer, minimum: 0, maximum: 9223372036854775807, default: 20122012}
+          steps_per_period:
+            description: RK4 steps per peak period of this job (the weakly damped runs are long; the band needs >= ~56).
+            type: integer
+            minimum: 8
+            maximum: 4096
+            default: 64
+          n_components: {description: Least number of sea components., type: integer, minimum: 8, maximum: 65536, default: 512}
+      figures:
+        description: Figures of the stage keyed by id, each with a caption file workflow/report/<id>.rst.
+        type: object
+        default: {}
+        propertyNames:
+          pattern: "^[A-Za-z][A-Za-z0-9_.]{0,60}$"
+        additionalProperties:
+          $ref: "#/$defs/random_seas_figure"
   responses:
     description: >
       Response rows (figures of kinds time_history, fft, phase, poincare, combined;
@@ -1380,6 +1580,53 @@ $defs:
         type: integer
         minimum: 1
         maximum: 100
+  sea_spectrum:
+    description: The nondimensional sea spectrum S_F(nu) (roll.excitation.spectrum).
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      name: {type: string, enum: [jonswap, pierson_moskowitz], default: jonswap}
+      nu_p: {description: "Peak frequency ratio.", type: number, minimum: 0.1, maximum: 5, default: 0.94}
+      gamma: {description: "Peak enhancement (1: Pierson-Moskowitz).", type: number, minimum: 1, maximum: 10, default: 3.3}
+      sigma_f: {description: "Standard deviation of F(tau).", type: number, minimum: 0, maximum: 10, default: 0.05}
+  random_seas_figure:
+    description: One figure of the random-seas stage.
+    type: object
+    additionalProperties: false
+    required: [kind, thesis]
+    properties:
+      kind:
+        type: string
+        enum: [forcing, probability, survival, models, eqdamp, ice, convergence, first_passage]
+      thesis:
+        description: Label in the report, "R.<k>" (beyond the thesis).
+        type: string
+        pattern: "^R\\.[0-9]+$"
+      sweeps:
+        description: The sweeps drawn (default by kind).
+        type: array
+        minItems: 1
+        items: {type: string}
+      sweep:
+        description: The one sweep of a survival or convergence figure.
+        type: string
+      point:
+        description: The swept value of a convergence figure's point.
+        type: number
+      points:
+        description: The swept values whose survival curves are drawn (default all).
+        type: array
+        items: {type: number}
+      n:
+        description: The n of a convergence figure (<= random_seas.n).
+        type: array
+        minItems: 1
+        items: {type: integer, minimum: 1, maximum: 10000000}
+      log:
+        description: Logarithmic probability axis.
+        type: boolean
+        default: true
   integrity_figure:
     description: One figure of the integrity stage.
     type: object

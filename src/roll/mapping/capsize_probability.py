@@ -23,6 +23,11 @@ Initial states: ``start="rest"`` puts every trajectory at the upright equilibriu
 set inside the grazing orbit H <= H_g, from the trajectory's own "start" stream, so
 that results never depend on chunks, lanes or threads.  Trajectories are run in
 chunks of ``chunk`` (the forcing tables take chunk x (2 n_steps + 1) x 8 bytes).
+
+Two steps, so that a sweep can be split over jobs (:mod:`roll.mapping.capsize_sweep`):
+:func:`run_trajectories` integrates trajectories [i0, i1) (each depends on its index
+only), :func:`summarise` turns the capsize flags and times of all n into the estimates;
+:func:`capsize_probability` is the two in one call.
 """
 from __future__ import annotations
 
@@ -42,7 +47,8 @@ from roll.params import Numerics, ParameterError, RollParams, check_periods, che
 from roll.physics import grazing_energy, potential
 
 __all__ = ["STARTS", "initial_states", "capsize_probability", "capsize_rate_interval",
-           "smallest_resolved", "table_bytes"]
+           "smallest_resolved", "table_bytes", "run_trajectories", "summarise",
+           "summary_attrs", "TRAJECTORY_KEYS"]
 
 #: Where the trajectories start.
 STARTS = ("rest", "basin")
@@ -93,7 +99,8 @@ def capsize_rate_interval(k: int, exposure: float, level: float = 0.95) -> tuple
 
 
 def table_bytes(chunk: int, params: RollParams, periods: int, numerics: Numerics) -> int:
-    """Bytes of the forcing table of one chunk (float64, 2 n_steps + 1 per trajectory)."""
+    """Bytes of the forcing table of one chunk, float64, at least 2 n_steps + 1 values per
+    trajectory (the record rounds that up to an FFT length, a few per cent more)."""
     _, n_steps = forced_grid(params, periods, numerics)
     return int(chunk) * (2 * n_steps + 1) * 8
 
@@ -121,6 +128,102 @@ def _check(params, spectrum, ice, n, periods, chunk, numerics):
                              f"{MAX_TABLE_BYTES / 1024**3:.0f} GiB): lower chunk", "chunk")
 
 
+#: The per-trajectory arrays of :func:`run_trajectories`.
+TRAJECTORY_KEYS = ("status", "tau_end", "impacts", "periods_completed", "q0", "dq0")
+
+
+def _prepared(params, spectrum, ice, seed, n, periods, chunk, numerics, level):
+    seed = check_seed(seed)
+    check_range("level", level, 0.5, 0.9999)
+    if spectrum is not None:
+        params = params.replace(nu=float(spectrum.nu_p))
+    _check(params, spectrum, ice, n, periods, chunk, numerics)
+    return params, seed
+
+
+def run_trajectories(params: RollParams, spectrum: ForcingSpectrum | None, seed: int,
+                     rows, periods: int, numerics: Numerics = Numerics(),
+                     ice: IceLoads | None = None, start: str = "rest",
+                     n_components: int = 256, chunk: int = 256, threads: int = 1,
+                     progress=None) -> dict:
+    """Integrate trajectories ``rows`` = (i0, i1) (indices i0 .. i1 - 1, each from its
+    own seed child) for ``periods`` peak periods: a dict of the arrays
+    :data:`TRAJECTORY_KEYS` (status, tau_end, impacts, periods_completed, q0, dq0).
+    ``params.nu`` is replaced by the spectrum's nu_p.  A trajectory stopped by an event
+    overflow raises :class:`ParameterError` (its capsize count would be wrong)."""
+    i0, i1 = (int(r) for r in rows)
+    if not 0 <= i0 < i1:
+        raise ParameterError(f"rows = ({i0}, {i1}): allowed 0 <= i0 < i1", "rows")
+    params, seed = _prepared(params, spectrum, ice, seed, i1 - i0, periods, chunk, numerics, 0.95)
+    sea = spectrum if spectrum is not None else ForcingSpectrum(
+        "pierson_moskowitz", nu_p=params.nu, sigma_f=0.0, gamma=1.0)
+    m = i1 - i0
+    out = {"status": np.zeros(m, np.int8), "tau_end": np.zeros(m),
+           "impacts": np.zeros(m, np.int64), "periods_completed": np.zeros(m, np.int32),
+           "q0": np.zeros(m), "dq0": np.zeros(m)}
+    for s in range(i0, i1, chunk):
+        rows_ = np.arange(s, min(s + chunk, i1))
+        q0, dq0 = initial_states(params, seed, rows_, start)
+        forcing = ForcedExcitation.from_sea(sea, seed, rows_, params, periods, numerics,
+                                            n_components, ice, workers=threads)
+        res = forced_batch(params, q0, dq0, forcing, periods, numerics, threads)
+        at = rows_ - i0
+        out["status"][at], out["tau_end"][at], out["impacts"][at] = (
+            res.status, res.tau_end, res.n_impacts)
+        out["periods_completed"][at], out["q0"][at], out["dq0"][at] = res.periods_completed, q0, dq0
+        if progress is not None:
+            progress(len(rows_))
+    status = out["status"]
+    overflow = int(np.sum(status != STATUS_OK) - np.sum(status == STATUS_CAPSIZED))
+    if overflow:
+        raise ParameterError(f"{overflow} of {m} trajectories stopped on an event overflow "
+                             "(numerics.max_events_per_step): the capsize count would be "
+                             "wrong; raise max_events_per_step or steps_per_period",
+                             "max_events_per_step")
+    return out
+
+
+def summarise(capsized, tau_end, periods: int, nu: float, level: float = 0.95) -> dict:
+    """The estimates from the capsize flags and end times of n trajectories run for
+    ``periods`` periods 2 pi / nu: ``p``, ``p_lower``, ``p_upper`` (Wilson),
+    ``survival``, ``survival_lower``, ``survival_upper`` (per period k = 1 .. periods),
+    ``rate``, ``rate_lower``, ``rate_upper`` (per period at risk, Garwood),
+    ``exposure`` (periods at risk), ``k`` and ``n``."""
+    capsized = np.asarray(capsized, dtype=bool)
+    tau_end = np.asarray(tau_end, dtype=float)
+    n = capsized.size
+    T = 2.0 * math.pi / nu
+    k = int(capsized.sum())
+    p_lo, p_hi = wilson_interval(k, n, level)
+    t_period = np.where(capsized, np.floor(tau_end / T).astype(np.int64) + 1, periods + 1)
+    lost = np.bincount(np.minimum(t_period, periods + 1), minlength=periods + 2)[1:periods + 1]
+    alive = n - np.cumsum(lost)
+    s_lo, s_hi = wilson_interval(alive, np.full(periods, n), level)
+    exposure = float(np.sum(np.where(capsized, tau_end, periods * T))) / T  # in periods
+    r_lo, r_hi = capsize_rate_interval(k, exposure, level)
+    return {"k": k, "n": n, "p": k / n, "p_lower": float(p_lo), "p_upper": float(p_hi),
+            "survival": alive / n, "survival_lower": s_lo, "survival_upper": s_hi,
+            "rate": k / exposure if exposure > 0 else np.nan, "rate_lower": r_lo,
+            "rate_upper": r_hi, "exposure": exposure}
+
+
+def summary_attrs(level: float) -> dict:
+    """CF attributes (units, long_name) of each estimate of :func:`summarise`, keyed by
+    the dataset variable it becomes."""
+    pct = f"{level:.0%}"
+    return {
+        "survival": var_attrs("1", "fraction of trajectories not capsized by the end of period k"),
+        "survival_lower": var_attrs("1", f"{pct} Wilson interval of the survival, lower end"),
+        "survival_upper": var_attrs("1", f"{pct} Wilson interval of the survival, upper end"),
+        "capsize_probability": var_attrs("1", "probability of capsize within the exposure"),
+        "capsize_probability_lower": var_attrs("1", f"{pct} Wilson interval, lower end"),
+        "capsize_probability_upper": var_attrs("1", f"{pct} Wilson interval, upper end"),
+        "capsize_rate": var_attrs("1", "capsizes per peak period at risk (exponential MLE)"),
+        "capsize_rate_lower": var_attrs("1", f"{pct} exact Poisson interval, lower end"),
+        "capsize_rate_upper": var_attrs("1", f"{pct} exact Poisson interval, upper end"),
+    }
+
+
 def capsize_probability(params: RollParams, spectrum: ForcingSpectrum | None, seed: int,
                         n: int, periods: int, numerics: Numerics = Numerics(),
                         ice: IceLoads | None = None, start: str = "rest",
@@ -132,45 +235,13 @@ def capsize_probability(params: RollParams, spectrum: ForcingSpectrum | None, se
     the spectrum's nu_p (the grid and the period T_p; with ice only it is kept);
     ``params.a`` is not used.  ``progress`` (optional) is called with the number of
     trajectories done after each chunk."""
-    seed = check_seed(seed)
-    check_range("level", level, 0.5, 0.9999)
-    if spectrum is not None:
-        params = params.replace(nu=float(spectrum.nu_p))
-    _check(params, spectrum, ice, n, periods, chunk, numerics)
-    sea = spectrum if spectrum is not None else ForcingSpectrum(
-        "pierson_moskowitz", nu_p=params.nu, sigma_f=0.0, gamma=1.0)
-    T = 2.0 * math.pi / params.nu
-    status = np.zeros(n, np.int8)
-    tau_end = np.zeros(n)
-    impacts = np.zeros(n, np.int64)
-    done = np.zeros(n, np.int32)
-    q0_all, dq0_all = np.zeros(n), np.zeros(n)
-    for i0 in range(0, n, chunk):
-        rows = np.arange(i0, min(i0 + chunk, n))
-        q0, dq0 = initial_states(params, seed, rows, start)
-        forcing = ForcedExcitation.from_sea(sea, seed, rows, params, periods, numerics,
-                                            n_components, ice)
-        res = forced_batch(params, q0, dq0, forcing, periods, numerics, threads)
-        status[rows], tau_end[rows], impacts[rows] = res.status, res.tau_end, res.n_impacts
-        done[rows], q0_all[rows], dq0_all[rows] = res.periods_completed, q0, dq0
-        if progress is not None:
-            progress(len(rows))
-    overflow = int(np.sum(status != STATUS_OK) - np.sum(status == STATUS_CAPSIZED))
-    if overflow:
-        raise ParameterError(f"{overflow} of {n} trajectories stopped on an event overflow "
-                             "(numerics.max_events_per_step): the capsize count would be "
-                             "wrong; raise max_events_per_step or steps_per_period",
-                             "max_events_per_step")
+    params, seed = _prepared(params, spectrum, ice, seed, n, periods, chunk, numerics, level)
+    tr = run_trajectories(params, spectrum, seed, (0, n), periods, numerics, ice, start,
+                          n_components, chunk, threads, progress)
+    status, tau_end, impacts = tr["status"], tr["tau_end"], tr["impacts"]
     capsized = status == STATUS_CAPSIZED
-    k = int(capsized.sum())
-    p_lo, p_hi = wilson_interval(k, n, level)
-    t_period = np.where(capsized, np.floor(tau_end / T).astype(np.int64) + 1, periods + 1)
-    periods_axis = np.arange(1, periods + 1)
-    lost = np.bincount(np.minimum(t_period, periods + 1), minlength=periods + 2)[1:periods + 1]
-    alive = n - np.cumsum(lost)
-    s_lo, s_hi = wilson_interval(alive, np.full(periods, n), level)
-    exposure = float(np.sum(np.where(capsized, tau_end, periods * T))) / T  # in periods
-    r_lo, r_hi = capsize_rate_interval(k, exposure, level)
+    sm = summarise(capsized, tau_end, periods, params.nu, level)
+    at = summary_attrs(level)
     traj = ("trajectory",)
     ds = xr.Dataset(
         {
@@ -182,22 +253,15 @@ def capsize_probability(params: RollParams, spectrum: ForcingSpectrum | None, se
             "capsize_time": (traj, np.where(capsized, tau_end, np.nan), var_attrs(
                 "1", "capsize time tau (NaN: survived the exposure)")),
             "impacts": (traj, impacts, var_attrs("1", "impacts on the barrier")),
-            "q0": (traj, q0_all, var_attrs("1", "initial roll angle q0")),
-            "dq0": (traj, dq0_all, var_attrs("1", "initial roll rate q0'")),
-            "survival": (("period",), alive / n, var_attrs(
-                "1", "fraction of trajectories not capsized by the end of period k")),
-            "survival_lower": (("period",), s_lo, var_attrs("1", f"{level:.0%} Wilson interval of the survival, lower end")),
-            "survival_upper": (("period",), s_hi, var_attrs("1", f"{level:.0%} Wilson interval of the survival, upper end")),
-            "capsize_probability": ((), k / n, var_attrs("1", "probability of capsize within the exposure")),
-            "capsize_probability_lower": ((), float(p_lo), var_attrs("1", f"{level:.0%} Wilson interval, lower end")),
-            "capsize_probability_upper": ((), float(p_hi), var_attrs("1", f"{level:.0%} Wilson interval, upper end")),
-            "capsize_rate": ((), k / exposure if exposure > 0 else np.nan, var_attrs(
-                "1", "capsizes per peak period at risk (exponential MLE)")),
-            "capsize_rate_lower": ((), r_lo, var_attrs("1", f"{level:.0%} exact Poisson interval, lower end")),
-            "capsize_rate_upper": ((), r_hi, var_attrs("1", f"{level:.0%} exact Poisson interval, upper end")),
+            "q0": (traj, tr["q0"], var_attrs("1", "initial roll angle q0")),
+            "dq0": (traj, tr["dq0"], var_attrs("1", "initial roll rate q0'")),
+            **{v: (("period",), sm[v], at[v]) for v in ("survival", "survival_lower", "survival_upper")},
+            **{f"capsize_{name}{end}": ((), sm[f"{key}{end}"], at[f"capsize_{name}{end}"])
+               for name, key in (("probability", "p"), ("rate", "rate"))
+               for end in ("", "_lower", "_upper")},
         },
         coords={"trajectory": ("trajectory", np.arange(n), var_attrs("1", "trajectory index (its seed child)")),
-                "period": ("period", periods_axis, var_attrs("1", "exposure in peak periods T_p"))},
+                "period": ("period", np.arange(1, periods + 1), var_attrs("1", "exposure in peak periods T_p"))},
         attrs={
             **params.as_dict(), "seed": seed, "n_trajectories": n, "periods": periods,
             "start": start, "n_components": n_components, "level": level,

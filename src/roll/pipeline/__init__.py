@@ -10,6 +10,9 @@ basins             basin sweeps, S_f sweeps, integrity charts, thresholds
 bifurcation        bifurcation diagrams and the regime-claims table
 eqdamp             the equivalent-damping study (thesis Sec. 4.5)
 experiment         the chapter-5 experiment
+integrity          attractors, continuation, dynamical integrity (issue 18)
+random_seas        Monte Carlo capsize in random seas and under ice (issue 20)
+report             the claims, the figure list and the report's placement
 =================  ===========================================================
 
 Each stage module offers what its .smk file needs, so that the rules hold no logic:

@@ -33,7 +33,8 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 from roll.params import ParameterError
-from roll.pipeline import basins, bifurcation, eqdamp, experiment, integrity, responses
+from roll.pipeline import (basins, bifurcation, eqdamp, experiment, integrity, random_seas,
+                           responses)
 from roll.pipeline.common import (THESIS_STUDY, check_config_files, check_globals, is_thesis,
                                   study_of, validate_config)
 
@@ -45,7 +46,8 @@ STUDY_NAME = re.compile(r"^[a-z][a-z0-9_]{0,40}$")
 #: checks that the thesis writes nowhere else).
 THESIS_RESULT_FOLDERS = frozenset({
     "basins", "benchmarks", "bifurcation", "cache", "convergence", "eqdamp", "experiment",
-    "figures", "integrity", "logs", "maps", "report", "search", "sf", "sims", "tables"})
+    "figures", "integrity", "logs", "maps", "random_seas", "report", "search", "sf", "sims",
+    "tables"})
 #: The config file of the Snakefile (``configfile:``), relative to the workflow directory.
 BASE_CONFIG = Path("config") / "config.yaml"
 SCHEMA = Path("workflow") / "schemas" / "config.schema.yaml"
@@ -80,12 +82,12 @@ def load(path) -> dict:
 
 def figure_entries(config: Mapping):
     """(config section, figure id, entry) of every figure of the config: ``figures``,
-    ``bifurcation.diagrams``, ``eqdamp.figures``, ``experiment.figures`` and
-    ``integrity.figures``."""
+    ``bifurcation.diagrams``, ``eqdamp.figures``, ``experiment.figures``,
+    ``integrity.figures`` and ``random_seas.figures``."""
     out = [("figures", f, e) for f, e in (config.get("figures") or {}).items()]
     out += [("bifurcation.diagrams", f, e)
             for f, e in ((config.get("bifurcation") or {}).get("diagrams") or {}).items()]
-    for section in ("eqdamp", "experiment", "integrity"):
+    for section in ("eqdamp", "experiment", "integrity", "random_seas"):
         out += [(f"{section}.figures", f, e)
                 for f, e in ((config.get(section) or {}).get("figures") or {}).items()]
     return out
@@ -193,7 +195,7 @@ def check_workflow_config(files: Sequence, workflow_dir=".") -> dict:
     validate_config(config, root / SCHEMA)
     label_figures(config)
     check_globals(config["physics"], config["numerics"])
-    for stage in (responses, bifurcation, eqdamp, experiment, integrity):
+    for stage in (responses, bifurcation, eqdamp, experiment, integrity, random_seas):
         stage.check(config)
     basins.plan(config)
     check_captions(config, root)

@@ -63,6 +63,10 @@ FIGURE_TABLE = "results/tables/thesis_figures.csv"
 #: Report category and subcategory of the figures beyond the thesis (labels "I.<k>",
 #: the integrity stage).
 BEYOND = ("Beyond the thesis", "Attractors and dynamical integrity (issue 18)")
+#: The same for the random-seas stage (labels "R.<k>", config random_seas.figures).
+RANDOM_SEAS = ("Beyond the thesis", "Random seas and ice loads (issue 20)")
+#: Label prefix -> (category, subcategory) of the figures beyond the thesis.
+BEYOND_LABELS = {"I.": BEYOND, "R.": RANDOM_SEAS}
 
 #: Where rule html_table writes the HTML table of results/tables/<name>.csv.
 TABLE_HTML = "results/tables/{table}.html"
@@ -83,6 +87,11 @@ def thesis_section(thesis: str) -> str:
     return thesis_chapter(thesis)
 
 
+def _beyond(label) -> tuple[str, str] | None:
+    """(category, subcategory) of a figure beyond the thesis ("I.<k>", "R.<k>"), or None."""
+    return next((v for k, v in BEYOND_LABELS.items() if str(label).startswith(k)), None)
+
+
 def _entry(config: Mapping, name: str) -> tuple[str, Mapping]:
     for section, fig, entry in figure_entries(config):
         if fig == name:
@@ -96,7 +105,8 @@ def figure_category(config: Mapping, name: str) -> str:
     if not is_thesis(config):
         return study_of(config)
     label = _entry(config, name)[1]["thesis"]
-    return BEYOND[0] if str(label).startswith("I.") else thesis_chapter(label)
+    beyond = _beyond(label)
+    return beyond[0] if beyond else thesis_chapter(label)
 
 
 def figure_subcategory(config: Mapping, name: str) -> str:
@@ -104,9 +114,8 @@ def figure_subcategory(config: Mapping, name: str) -> str:
     (:func:`thesis_section`), or, in a study, its kind (``"basins"``)."""
     section, entry = _entry(config, name)
     if is_thesis(config):
-        if str(entry["thesis"]).startswith("I."):
-            return BEYOND[1]
-        return thesis_section(entry["thesis"])
+        beyond = _beyond(entry["thesis"])
+        return beyond[1] if beyond else thesis_section(entry["thesis"])
     return str(entry.get("kind") or section.split(".")[0]).replace("_", " ")
 
 
@@ -127,8 +136,8 @@ def drawn_figures(config: Mapping, caption_dir) -> list[dict]:
     "" without one)."""
     out = []
     for section, name, entry in figure_entries(config):
-        if str(entry.get("thesis", "")).startswith("I."):
-            continue  # beyond the thesis (the integrity stage): not a thesis figure
+        if _beyond(entry.get("thesis", "")):
+            continue  # beyond the thesis (integrity, random seas): not a thesis figure
         path = Path(caption_dir) / f"{name}.rst"
         kind = entry.get("kind") or (f"bifurcation, {entry['sweep']} sweep" if "sweep" in entry
                                      else "figure")

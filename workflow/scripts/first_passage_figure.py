@@ -1,0 +1,15 @@
+"""Rule first_passage_figure: Monte Carlo against stochastic averaging
+(roll.plots.first_passage)."""
+import sys
+
+sys.stderr = sys.stdout = open(snakemake.log[0], "w", buffering=1)  # noqa: F821
+
+from roll.checks import one_line_errors, read_inputs  # noqa: E402
+from roll.pipeline.common import plain_caption  # noqa: E402
+from roll.plots.first_passage import FIGURES  # noqa: E402
+
+one_line_errors()
+sm = snakemake  # noqa: F821
+entry = sm.params.figure
+FIGURES["first_passage"](read_inputs(sm.input.data, sm.params.expect), entry, out=sm.output[0],
+                         thesis_figure=entry["thesis"], caption=plain_caption(sm.params.caption))
