@@ -119,7 +119,8 @@ def test_slurm_profile_asks_for_as_many_cpus_as_threads():
 
 
 def test_numba_kernels_imports_only_what_its_users_import(repo):
-    """numba_kernels is a plain input of the rules that run the lane kernel (an
+    """numba_kernels (numba_forced_kernels) is a plain input of the rules that run the
+    lane kernel (the forced kernels) (an
     ancient() one would let Snakemake miss their edited modules), so each rerun of it
     reruns them: its library inputs must be among every one of theirs, or an edit of
     a module they do not use would rerun them for nothing."""
@@ -134,14 +135,16 @@ def test_numba_kernels_imports_only_what_its_users_import(repo):
         # relative to the copy
         inputs.setdefault(rule, {Path(f).relative_to(repo).as_posix() if Path(f).is_absolute()
                                  and Path(f).is_relative_to(repo) else f for f in files})
-    kernels = "results/cache/numba_kernels.json"
-    users = {rule for rule, files in inputs.items() if kernels in files}
-    assert {"basin_sweep", "basin_sweep_sf", "map_sweep", "convergence", "bifurcation_sweep",
-            "panel_search", "regime_claims"} <= users, users
-    lib = {f for f in inputs["numba_kernels"] if f.startswith("src/roll/")}
-    assert "src/roll/integrate/lanes.py" in lib
-    for rule in users:
-        assert lib <= inputs[rule], (rule, sorted(lib - inputs[rule]))
+    for name, needed in (("numba_kernels", {"basin_sweep", "basin_sweep_sf", "map_sweep",
+                                            "convergence", "bifurcation_sweep", "panel_search",
+                                            "regime_claims"}),
+                         ("numba_forced_kernels", {"random_seas_sweep", "first_passage"})):
+        users = {rule for rule, files in inputs.items() if f"results/cache/{name}.json" in files}
+        assert needed <= users, (name, users)
+        lib = {f for f in inputs[name] if f.startswith("src/roll/")}
+        assert "src/roll/integrate/lanes.py" in lib
+        for rule in users:
+            assert lib <= inputs[rule], (name, rule, sorted(lib - inputs[rule]))
 
 
 def test_workflow_profile_is_valid_and_read_by_itself(repo):

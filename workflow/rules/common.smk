@@ -228,3 +228,5 @@ def lib_deps(script):
 # numba_kernels imports only modules that every one of these rules imports too
 # (tests/workflow/test_workflow.py checks it), so whenever it reruns they rerun anyway.
 KERNELS = "results/cache/numba_kernels.json"
+# the same for the forced kernels of the random-seas stage (rule numba_forced_kernels)
+FORCED_KERNELS = "results/cache/numba_forced_kernels.json"

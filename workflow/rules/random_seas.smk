@@ -7,7 +7,8 @@ results/random_seas/*.nc -> figures.  Every sweep is one NetCDF with a `point`
 dimension; with random_seas.chunks = k > 1 its trajectories are split into k chunks
 (one job each, for the SLURM profile) and gathered, bit for bit the one-job result.
 
-* random_seas_sweep    a whole sweep in one job (chunks = 1)
+* random_seas_sweep    a whole sweep in one job (chunks = 1); the sweeps and first_passage
+                       take FORCED_KERNELS (rule numba_forced_kernels, kernels.smk)
 * random_seas_sweep_chunk    trajectories [i0, i1) of every point of a sweep (chunks > 1)
 * random_seas_gather   the chunks joined and summarised (chunks > 1)
 * random_seas_convergence  P of one point against n (the first n trajectories)
@@ -34,6 +35,7 @@ if RS_CHUNKS == 1:
         """A whole capsize-probability sweep in one job."""
         input:
             lib=lib_deps("workflow/scripts/random_seas_sweep.py"),
+            kernels=FORCED_KERNELS,
         output:
             "results/random_seas/{sweep}.nc",
         params:
@@ -61,6 +63,7 @@ else:
         params change of a chunk stays visible to the rerun triggers)."""
         input:
             lib=lib_deps("workflow/scripts/random_seas_sweep.py"),
+            kernels=FORCED_KERNELS,
         output:
             "results/random_seas/chunks/{sweep}_c{i}.nc",
         params:
@@ -154,6 +157,7 @@ rule first_passage:
     """Monte Carlo mean first-passage time against stochastic averaging of the energy."""
     input:
         lib=lib_deps("workflow/scripts/first_passage.py"),
+        kernels=FORCED_KERNELS,
     output:
         "results/random_seas/first_passage.nc",
     params:

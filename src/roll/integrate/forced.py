@@ -35,7 +35,7 @@ from roll.params import P_A, Numerics, ParameterError, RollParams, check_periods
 INTERPOLATION_TOL = 1e-10
 
 __all__ = ["ForcedExcitation", "ForcedResult", "ForcedRecord", "forced_grid", "forced_batch",
-           "forced_record", "pad_arrivals"]
+           "forced_record", "pad_arrivals", "compile_forced_kernels"]
 
 
 @dataclass(frozen=True)
@@ -320,3 +320,31 @@ def forced_record(params: RollParams, q0: float, dq0: float, forcing: ForcedExci
     k = min(int(out[5]), cap)
     return ForcedRecord(int(out[0]), float(out[1]), int(out[5]), imp_t[:k], imp_pre[:k],
                         imp_post[:k], np.arange(dense.shape[0]) * (stride * h), dense)
+
+
+def compile_forced_kernels() -> dict:
+    """Run the forced lane and scalar kernels on a tiny batch (a sea with one ice
+    impulse), so that they are compiled into (or found in) numba's on-disk cache
+    (about a minute on the 2-core test machine), and say what happened; the
+    workflow runs it once (rule numba_forced_kernels) before the random-seas jobs,
+    which would otherwise compile it side by side.  Returns the record of
+    :func:`roll.integrate.batch.compile_lanes_kernel`'s shape."""
+    import time  # noqa: PLC0415
+
+    import numba  # noqa: PLC0415
+
+    from roll.excitation.ice import IceLoads  # noqa: PLC0415
+    from roll.excitation.spectrum import ForcingSpectrum  # noqa: PLC0415
+    from roll.integrate.batch import cache_stats  # noqa: PLC0415
+
+    t0 = time.perf_counter()
+    p = RollParams(model="elastic", nu=0.88, a=0.0)
+    num = Numerics(steps_per_period=64)
+    sea = ForcingSpectrum("jonswap", nu_p=0.88, sigma_f=0.02, gamma=3.3)
+    ice = IceLoads(rate=1.0, mean=0.01, nu=0.88)
+    fe = ForcedExcitation.from_sea(sea, 1, 2, p, 2, num, 16, ice)
+    for kernel in KERNELS:
+        forced_batch(p, [p.qi + 0.05, 0.0], [0.0, 0.1], fe, 2, num, 1, kernel=kernel)
+    forced_record(p, 0.0, 0.0, fe, 0, 2, num)
+    return {"cache_dir": numba.config.CACHE_DIR,
+            "seconds": round(time.perf_counter() - t0, 3), "dispatchers": cache_stats()}
