@@ -571,9 +571,11 @@ integrity:
 # probability in an irregular beam sea and under Poisson ice impulses, every impact
 # model, with 95 % intervals (workflow/rules/random_seas.smk, docs/random_seas_stage.md).
 # Sized by trajectory x periods (an upper bound: no trajectory stopping early), not by
-# today's kernel speed: 27 sweep points x 1e4 realisations x 50 peak periods = 1.35e7,
-# the forcing sample 64 x 200 = 1.3e4, the first passage 1000 x 600 x 3 cases = 1.8e6
-# (at 64 steps per period): 1.53e7 in all, the stage's share of the 15-minute `snakemake -j2 all`.
+# today's kernel speed: 30 sweep points x 1e4 realisations x 50 peak periods = 1.5e7,
+# the forcing sample 64 x 200 = 1.3e4, the first passage 4000 x 600 x 3 cases = 7.2e6
+# (at 64 steps per period, half the sweeps' cost per period): 2.22e7 in all. Measured in the
+# whole default run: the stage's jobs took about 120 CPU-s and the forced kernels' compile 65 s
+# (README, "Measured run times": the default run no longer fits its 15 minutes).
 # Smallest resolved probability of every sweep: 3.8e-4 (Wilson upper end at 0 of 1e4).
 # Paper size (1e5 per point, 200 periods, the full sweeps) in config/paper.yaml.
 random_seas:
@@ -584,7 +586,7 @@ random_seas:
   periods: 50
   start: rest
   n_components: 256
-  spectrum: {name: jonswap, nu_p: 0.94, gamma: 3.3, sigma_f: 0.05}
+  spectrum: {name: jonswap, nu_p: 0.94, gamma: 3.3, sigma_f: 0.04}   # at 0.05 every model capsized at e = 1 (P = 0.986)
   model: {model: model2, e: 0.8}
   ice: {rate: 0.5, mean: 0.1, distribution: exponential, sign: both}
   sweeps:
@@ -592,14 +594,14 @@ random_seas:
     ice_rate: {rate: [0.25, 0.5, 1.0]}                              # 3 (calm sea)
     ice_mean: {mean: [0.05, 0.1, 0.2]}                              # 3 (calm sea)
     models: {models: [elastic, model1, model2, rk, eqdamp], e: [0.8, 1.0]}  # 4 + 5 (elastic at e = 1)
-    eqdamp: {models: [eqdamp, model2, rk], e: [0.6]}                # 3 (+ the models' e = 0.8, 1)
+    eqdamp: {models: [eqdamp, model2, rk], e: [0.6, 0.9]}           # 6 (+ the models' e = 0.8, 1)
   forcing: {records: 64, periods: 200, segment_periods: 32}
   first_passage:           # docs/first_passage.md: a band that covers the free orbit's frequency up to 0.999 H_c
     spectrum: {name: pierson_moskowitz, nu_p: 0.6, gamma: 1.0, sigma_f: 0.02}
     zeta: 0.002
     qi: -0.6
     restitution: [1.0, 0.95]
-    n: 1000                # interval half-width ~4 % (docs/first_passage.md); 10000 in paper.yaml
+    n: 4000                # interval half-width ~2 % (n = 1000: ~4.5 %, and single runs strayed to +13 %); 10000 in paper.yaml
     max_periods: 600       # censored fraction 0 at n = 4000 (mean passage ~50-100 T_p)
     steps_per_period: 64
     n_components: 512

@@ -21,7 +21,7 @@ NUM = Numerics(64)
 
 
 def test_known_interval_values():
-    # Wilson at k = 0: z^2 / (n + z^2), z = 1.95996...; about 1.9 / n
+    # Wilson at k = 0: z^2 / (n + z^2), z = 1.95996...; about 3.84 / n
     z2 = 1.959963984540054**2
     assert smallest_resolved(1000) == pytest.approx(z2 / (1000 + z2), rel=1e-9)
     # Garwood at k = 0: chi2_{0.975}(2) / 2 = -ln(0.025) = 3.6889 per unit exposure

@@ -37,10 +37,10 @@ def test_default_sweeps_points_and_budget(default):
     assert sw["models_e0.8"]["values"] == ["model1", "model2", "rk", "eqdamp"]
     assert sw["models_e1"]["values"] == ["elastic", "model1", "model2", "rk", "eqdamp"]
     assert all(p["spectrum"] is None and p["ice"]["mean"] == 0.1 for p in sw["ice_rate"]["points"])
-    # the default stage's size: 27 points x 1e4 x 50 + forcing + first passage (3 cases,
-    # at 64 steps per period) <= 1.6e7 (config.yaml's comment)
-    assert sum(len(s["points"]) for s in sw.values()) == 27
-    assert RSP.budget(block) == 27 * 10_000 * 50 + 64 * 200 + 1000 * 600 * 3 <= 16_000_000
+    # the default stage's size: points x 1e4 x 50 + forcing + first passage (3 cases,
+    # at 64 steps per period), as config.yaml's comment states it
+    assert sum(len(s["points"]) for s in sw.values()) == 30
+    assert RSP.budget(block) == 30 * 10_000 * 50 + 64 * 200 + 4000 * 600 * 3
 
 
 def test_paper_and_smoke_sizes():

@@ -9,7 +9,7 @@ kernel (:func:`roll.integrate.forced.forced_batch`).  From the capsize times:
 * the probability of capsize within the exposure, P = k / n, with its Wilson 95 %
   interval (:func:`roll.analysis.intervals.wilson_interval`), which does not collapse at
   k = 0; the smallest probability the run resolves is stated as the upper end of that
-  interval at k = 0 (about 1.9 / n at 95 %: a sweep point with no capsize says
+  interval at k = 0 (z^2 / (n + z^2), about 3.84 / n at 95 %: a sweep point with no capsize says
   "P < that", not "P = 0");
 * the survival curve: the fraction not capsized by the end of each period k T_p,
   k = 1 .. periods, each with its Wilson interval;

@@ -60,7 +60,10 @@ def _p_axis(ax, datasets, log, values=None):
     if log:
         ax.set_yscale("log")
         top = max(float(np.nanmax(d.capsize_probability_upper.values)) for d in datasets)
-        ax.set_ylim(floor / 3.0, min(1.0, top) * 1.6)
+        # the bottom below every band's lower end (a few capsizes: P below the floor line)
+        lows = [v for d in datasets for v in np.ravel(d.capsize_probability_lower.values)
+                if np.isfinite(v) and v > 0.0]
+        ax.set_ylim(min([floor / 3.0] + [v / 1.5 for v in lows]), min(1.0, top) * 1.6)
     else:
         ax.set_ylim(-0.02, 1.02)
     ax.set_ylabel(P_LABEL)
