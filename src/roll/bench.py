@@ -34,7 +34,9 @@ capsizes about as often as the harmonic W (a few per cent), and a / sqrt 2 = 0.0
 (the variance of a sin(nu tau)), which capsizes nearly every trajectory within a few
 periods: there a lane idles from its capsize to the end of the period (lanes refill at
 period boundaries), which the steps/s of the survivors does not count.
-``--sea-chunk 0`` skips it.
+Beside them, the forced lane kernel with a sin(nu tau) given as every trajectory's table:
+the same dynamics as the harmonic run, so its ratio is the forced variant's own cost.
+``--sea-chunk 0`` skips these.
 
     python -m roll.bench --mc 100000 [--mc-threads 2]
 
@@ -140,6 +142,22 @@ def c_reference(limit, z0, w0, periods: int, repeat: int) -> float:
                for _ in range(max(1, repeat)))
 
 
+def _forced_and_harmonic(P, q0, dq0, fe, periods, num, lane_width, repeat):
+    """((best seconds, result) of forced_batch under ``fe``, the same of the harmonic lane
+    kernel), one thread each, alternated ``repeat`` times."""
+    best = [(np.inf, None), (np.inf, None)]
+    for _ in range(max(1, repeat)):
+        for k, run in enumerate((
+                lambda: forced_batch(P, q0, dq0, fe, periods, num, 1, lane_width=lane_width),
+                lambda: run_batch(P, q0, dq0, periods, num, 1, kernel="lanes",
+                                  lane_width=lane_width))):
+            t0 = time.perf_counter()
+            res = run()
+            dt = time.perf_counter() - t0
+            best[k] = (min(best[k][0], dt), res)
+    return best[0], best[1]
+
+
 def sea_against_harmonic(P: RollParams, q0, dq0, periods: int, num: Numerics, lane_width: int,
                          sigma: float, n_components: int, chunk: int, repeat: int) -> dict:
     """Lane kernel, one thread, under a JONSWAP sea and under a sin(nu tau) on the same
@@ -157,15 +175,8 @@ def sea_against_harmonic(P: RollParams, q0, dq0, periods: int, num: Numerics, la
         t0 = time.perf_counter()
         fe = ForcedExcitation.from_sea(sea, 2026, idx, P, periods, num, n_components)
         t_tab += time.perf_counter() - t0
-        best_s = best_h = np.inf
-        for _ in range(max(1, repeat)):
-            t0 = time.perf_counter()
-            rs = forced_batch(P, q0[idx], dq0[idx], fe, periods, num, 1, lane_width=lane_width)
-            best_s = min(best_s, time.perf_counter() - t0)
-            t0 = time.perf_counter()
-            rh = run_batch(P, q0[idx], dq0[idx], periods, num, 1, kernel="lanes",
-                           lane_width=lane_width)
-            best_h = min(best_h, time.perf_counter() - t0)
+        (best_s, rs), (best_h, rh) = _forced_and_harmonic(P, q0[idx], dq0[idx], fe, periods,
+                                                          num, lane_width, repeat)
         t_sea += best_s
         t_harm += best_h
         steps_sea += _steps(rs, P, N, periods)
@@ -176,6 +187,33 @@ def sea_against_harmonic(P: RollParams, q0, dq0, periods: int, num: Numerics, la
             "ratio": (steps_sea / t_sea) / (steps_harm / t_harm),
             "capsized_sea": cap_sea / len(q0), "capsized_harmonic": cap_harm / len(q0),
             "table_seconds": t_tab}
+
+
+def table_against_harmonic(P: RollParams, q0, dq0, periods: int, num: Numerics,
+                           lane_width: int, chunk: int, repeat: int) -> dict:
+    """The forced lane kernel (one thread) with a sin(nu tau) given as each trajectory's
+    table, against the harmonic lane kernel, in the same chunks: the same dynamics (same
+    impacts and capsizes), so the ratio is the forced variant's own cost (reading one
+    table row per lane at every step: 16 bytes per RK4 step from memory)."""
+    from roll.integrate.forced import forced_grid  # noqa: PLC0415
+    from roll.integrate.rk4 import sine_table  # noqa: PLC0415
+
+    _, n_steps = forced_grid(P, periods, num)
+    N = n_steps // periods
+    row = P.a * sine_table(N)[np.arange(2 * n_steps + 2 * N) % (2 * N)]
+    t_f = t_h = 0.0
+    same = True
+    for s in range(0, len(q0), chunk):
+        idx = np.arange(s, min(s + chunk, len(q0)))
+        k = len(idx)
+        fe = ForcedExcitation(np.tile(row, (k, 1)), np.full((k, 1), P.nu), np.full((k, 1), P.a),
+                              np.full((k, 1), -0.5 * np.pi))
+        (best_f, rf), (best_h, rh) = _forced_and_harmonic(P, q0[idx], dq0[idx], fe, periods,
+                                                          num, lane_width, repeat)
+        t_f += best_f
+        t_h += best_h
+        same = same and np.array_equal(rf.status, rh.status)
+    return {"ratio": t_h / t_f, "same_status": same}
 
 
 def monte_carlo_throughput(n: int, threads: int, periods: int = 200) -> float:
@@ -275,6 +313,12 @@ def main(argv=None) -> int:
                       f"{t_l:.3f} s: ratio C/lanes = {t_c / t_l:.2f} (target >= 0.8)")
         elif elastic_rate is not None:
             print(f"  lanes rate / elastic's: {one / elastic_rate:.2f} (target >= 0.8)")
+        if args.sea_chunk > 0:
+            tv = table_against_harmonic(P, q0, dq0, args.periods, num, lw, args.sea_chunk,
+                                        args.repeat)
+            print(f"  forced lane kernel on a sin(nu tau) given as a table (same dynamics: same "
+                  f"capsizes {tv['same_status']}), 1 thread: {tv['ratio']:.2f} x the harmonic "
+                  f"lane kernel's rate (the per-lane table read)")
         for sigma in (sigmas if args.sea_chunk > 0 else []):
             sv = sea_against_harmonic(P, q0, dq0, args.periods, num, lw, sigma,
                                       args.sea_components, args.sea_chunk, args.repeat)

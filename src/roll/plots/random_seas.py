@@ -70,6 +70,13 @@ def _p_axis(ax, datasets, log, values=None):
     return floor
 
 
+def _finish(fig, ax, title: str, out, thesis_figure: str, caption: str):
+    """Title the one panel, put the legend below it and save (the figure check runs)."""
+    ax.set_title(title, fontsize=8)
+    _legend_below(fig, ax)
+    return style.save(fig, out, thesis_figure, caption)
+
+
 def _legend_below(fig, ax, resolved: bool = True):
     """The series, the smallest-resolved line (if drawn) and the upper-bound marker,
     below the panels."""
@@ -148,10 +155,9 @@ def probability_figure(datasets: Sequence[xr.Dataset], entry: Mapping, out, thes
                    ds.capsize_probability_lower.values, ds.capsize_probability_upper.values,
                    style.series_style(i), label, log, floor)
     ax.set_xlabel(SWEPT_LABEL.get(ds.attrs["swept"], ds.attrs["swept"]))
-    ax.set_title(f"Capsize probability against $\\sigma_F$: {_model_text(datasets[0])}, "
-                 f"{_exposure(datasets[0])}", fontsize=8)
-    _legend_below(fig, ax)
-    return style.save(fig, out, thesis_figure, caption)
+    return _finish(fig, ax, f"Capsize probability against $\\sigma_F$: "
+                   f"{_model_text(datasets[0])}, {_exposure(datasets[0])}",
+                   out, thesis_figure, caption)
 
 
 def survival_figure(datasets: Sequence[xr.Dataset], entry: Mapping, out, thesis_figure: str,
@@ -206,10 +212,9 @@ def models_figure(datasets: Sequence[xr.Dataset], entry: Mapping, out, thesis_fi
     ax.set_xlim(-0.5, len(order) - 0.5)
     ax.set_xlabel("impact model")
     ds = datasets[0]
-    ax.set_title(f"Capsize probability of every model: {_sea_text(ds)}, "
-                 f"$\\sigma_F = {float(ds.sigma_f.values[0]):g}$, {_exposure(ds)}", fontsize=8)
-    _legend_below(fig, ax)
-    return style.save(fig, out, thesis_figure, caption)
+    return _finish(fig, ax, f"Capsize probability of every model: {_sea_text(ds)}, "
+                   f"$\\sigma_F = {float(ds.sigma_f.values[0]):g}$, {_exposure(ds)}",
+                   out, thesis_figure, caption)
 
 
 def eqdamp_figure(datasets: Sequence[xr.Dataset], entry: Mapping, out, thesis_figure: str,
