@@ -203,6 +203,9 @@ def table_against_harmonic(P: RollParams, q0, dq0, periods: int, num: Numerics,
     row = P.a * sine_table(N)[np.arange(2 * n_steps + 2 * N) % (2 * N)]
     t_f = t_h = 0.0
     same = True
+    warm = ForcedExcitation(np.tile(row, (8, 1)), np.full((8, 1), P.nu), np.full((8, 1), P.a),
+                            np.full((8, 1), -0.5 * np.pi))
+    forced_batch(P, q0[:8], dq0[:8], warm, periods, num, 1, lane_width=lane_width)  # the cache
     for s in range(0, len(q0), chunk):
         idx = np.arange(s, min(s + chunk, len(q0)))
         k = len(idx)
