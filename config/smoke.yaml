@@ -156,6 +156,6 @@ random_seas:
     models: {models: [elastic, model1, model2, rk, eqdamp], e: [0.8, 1.0]}
     eqdamp: {models: [eqdamp, model2, rk], e: [0.6]}
   forcing: {records: 16, periods: 64}
-  first_passage: {n: 200, max_periods: 400}   # 7 s; cannot resolve 10 % (default: n = 1000)
+  first_passage: {n: 200, max_periods: 400}   # 7 s; cannot resolve 10 % (default: n = 4000)
   figures:
     random_seas_convergence: {point: 0.1, n: [100, 1000, 2000]}
