@@ -37,6 +37,7 @@ __all__ = [
     "forcing_at",
     "step_size",
     "record_length",
+    "realise",
     "forcing_table",
     "iter_forcing_tables",
     "interpolate_table",
@@ -136,6 +137,7 @@ def _table_args(spectrum, n_periods, steps_per_period, n_components):
 
 
 def _table_rows(spectrum, seed, idx, m, n_periods, steps_per_period, n_components, workers):
+    """(components, table) of the trajectories ``idx`` on the record of length m."""
     comp = components(spectrum, seed, idx, n_components, n_periods, steps_per_period)
     delta = 0.5 * step_size(spectrum.nu_p, steps_per_period)
     k, _ = _bins(spectrum, m, delta)
@@ -144,7 +146,17 @@ def _table_rows(spectrum, seed, idx, m, n_periods, steps_per_period, n_component
         x = np.zeros((min(64, idx.size - s), m // 2 + 1), complex)
         x[:, k] = (0.5 * m) * comp.amp[s:s + 64] * np.exp(1j * comp.phase[s:s + 64])
         out[s:s + 64] = sfft.irfft(x, n=m, axis=1, workers=workers)
-    return out
+    return comp, out
+
+
+def realise(spectrum: ForcingSpectrum, seed: int, trajectories, n_periods: float,
+            steps_per_period: int = 128, n_components: int = 256,
+            workers: int = 1) -> tuple[Components, np.ndarray]:
+    """The components (:func:`components` of the run's record) and the table
+    (:func:`forcing_table`) of the given trajectories from one set of draws."""
+    m = _table_args(spectrum, n_periods, steps_per_period, n_components)
+    return _table_rows(spectrum, check_seed(seed), check_trajectories(trajectories), m,
+                       n_periods, steps_per_period, n_components, workers)
 
 
 def forcing_table(spectrum: ForcingSpectrum, seed: int, trajectories, n_periods: float,
@@ -154,9 +166,8 @@ def forcing_table(spectrum: ForcingSpectrum, seed: int, trajectories, n_periods:
     M = :func:`record_length` >= 2 n_steps + 1, n_steps = n_periods N), one whole period
     of the record per trajectory: shape (n, M), by inverse real FFTs on ``workers``
     threads.  Use :func:`iter_forcing_tables` to bound the memory of many trajectories."""
-    m = _table_args(spectrum, n_periods, steps_per_period, n_components)
-    return _table_rows(spectrum, check_seed(seed), check_trajectories(trajectories), m,
-                       n_periods, steps_per_period, n_components, workers)
+    return realise(spectrum, seed, trajectories, n_periods, steps_per_period, n_components,
+                   workers)[1]
 
 
 def iter_forcing_tables(spectrum: ForcingSpectrum, seed: int, trajectories, n_periods: float,
@@ -171,7 +182,7 @@ def iter_forcing_tables(spectrum: ForcingSpectrum, seed: int, trajectories, n_pe
     for s in range(0, idx.size, chunk):
         part = idx[s:s + chunk]
         yield part, _table_rows(spectrum, seed, part, m, n_periods, steps_per_period,
-                                n_components, workers)
+                                n_components, workers)[1]
 
 
 #: The in-step stencil: nodes 2n + STENCIL (half-steps) around step n = [2n, 2n + 2].

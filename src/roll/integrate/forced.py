@@ -72,9 +72,7 @@ class ForcedExcitation:
             raise ParameterError(f"params.nu = {params.nu} must equal the spectrum's nu_p = "
                                  f"{spectrum.nu_p} (the grid is h = 2 pi / nu_p / N)", "nu")
         n_eff = numerics.effective_steps(params)
-        comp = realisation.components(spectrum, seed, trajectories, n_components, periods,
-                                      n_eff)
-        table = realisation.forcing_table(spectrum, seed, trajectories, periods, n_eff,
+        comp, table = realisation.realise(spectrum, seed, trajectories, periods, n_eff,
                                           n_components, workers)
         if ice is None:
             return cls(table, comp.nu, comp.amp, comp.phase)
