@@ -53,17 +53,27 @@ def copy_repo(dst: Path) -> Path:
     return dst
 
 
+def numba_cache_env() -> dict[str, str]:
+    """os.environ with one numba cache base for every child process of the session:
+    ``$ROLL_NUMBA_CACHE_BASE``, else ``$NUMBA_CACHE_DIR``, else ``<repo>/.numba_cache``
+    (as NUMBA_CACHE_DIR; roll keys it by the source hash)."""
+    base = (os.environ.get("ROLL_NUMBA_CACHE_BASE") or os.environ.get("NUMBA_CACHE_DIR")
+            or str(ROOT / ".numba_cache"))
+    env = {k: v for k, v in os.environ.items() if k not in ("NUMBA_CACHE_DIR", "ROLL_NUMBA_CACHE_BASE")}
+    env["NUMBA_CACHE_DIR"] = base
+    return env
+
+
 def snakemake(repo: Path, *args: str, timeout: float = 600,
               env: dict | None = None) -> subprocess.CompletedProcess:
     """Run snakemake in ``repo`` (PYTHONPATH=src, as a user without an install;
     ``env``: extra environment variables).
 
-    The numba cache is left to the workflow's default (``repo/.numba_cache``): numba
-    keys cache entries by source path, so a shared cache would not be reused by a
-    temporary copy anyway, only filled.
+    The run shares this session's numba cache (:func:`numba_cache_env`): the kernels
+    are cached by their path inside the package (roll.numba_cache), so a scratch copy
+    of the same source loads what another copy compiled instead of compiling again.
     """
-    run_env = {k: v for k, v in os.environ.items()
-               if k not in ("NUMBA_CACHE_DIR", "ROLL_NUMBA_CACHE_BASE")}
+    run_env = numba_cache_env()
     run_env.update(env or {})
     run_env["PYTHONPATH"] = "src"
     return subprocess.run(

@@ -79,3 +79,33 @@ def test_metadata_license_and_citation():
     assert thesis["title"].startswith("Analytical and experimental investigations of ships impact")
     changelog = (ROOT / "CHANGELOG.md").read_text()
     assert "## [0.2.0] - unreleased" in changelog and "## [0.1.0]" in changelog
+
+
+def test_a_copy_of_the_source_elsewhere_loads_the_kernels_another_copy_compiled(tmp_path):
+    """numba's default locator keys the cache by the absolute source directory; ours
+    (roll.numba_cache.PackageCacheLocator) by the path inside the package, so a clone
+    or a scratch copy of the same source reuses what was compiled (one shared base)."""
+    import shutil
+    copy = tmp_path / "elsewhere" / "src"
+    shutil.copytree(ROOT / "src", copy, ignore=shutil.ignore_patterns("__pycache__", "*.egg-info"))
+    code = """
+import json
+import roll.integrate.rk4 as rk4
+v = rk4.sin_at(3, 0.25, 0.1, 0.88)
+s = rk4.sin_at.stats
+print(json.dumps({"v": v, "file": rk4.__file__, "path": rk4.sin_at._cache._cache_path,
+                  "hits": sum(s.cache_hits.values()), "misses": sum(s.cache_misses.values())}))
+"""
+    base = str(tmp_path / "cache")
+    first = _python(code, ROLL_NUMBA_CACHE_BASE=base)
+    second = _python(code, ROLL_NUMBA_CACHE_BASE=base, PYTHONPATH=str(copy))
+    assert first["file"].startswith(str(ROOT / "src")) and second["file"].startswith(str(copy))
+    assert first["path"] == second["path"] and first["path"].endswith(os.path.join("roll", "integrate"))
+    assert (first["misses"], first["hits"]) == (1, 0)
+    assert (second["misses"], second["hits"]) == (0, 1)
+    assert second["v"] == first["v"]
+    # an edited copy is another source: another keyed directory, compiled afresh
+    (copy / "roll" / "integrate" / "rk4.py").write_text(
+        (copy / "roll" / "integrate" / "rk4.py").read_text() + "\n# edited\n")
+    third = _python(code, ROLL_NUMBA_CACHE_BASE=base, PYTHONPATH=str(copy))
+    assert third["path"] != first["path"] and (third["misses"], third["hits"]) == (1, 0)

@@ -17,6 +17,16 @@ not imported yet, a one-shot import hook sets it right after numba loads its
 config (so the figure and table jobs, which never compile, do not pay for
 importing numba).  Child processes see the caller's ``NUMBA_CACHE_DIR``
 unchanged and derive the same ``<base>/<source hash>`` when they import roll.
+
+Inside that directory the kernels of a module ``roll/<dir>/<file>.py`` are cached
+under ``roll/<dir>`` - relative to the package, not to where it lies on disk
+(:class:`PackageCacheLocator`, put first in numba's ``CACHE_LOCATOR_CLASSES``; the
+other packages keep numba's own locators).  numba's default locator keys by the
+absolute path of the source directory, so a second checkout of the same source (a
+clone, or the scratch copies of the workflow tests) compiled every kernel again.
+The ``<source hash>`` already names the source, and numba still checks each file's
+content hash (its source stamp), so the relative key cannot load code of another
+source.
 """
 from __future__ import annotations
 
@@ -86,10 +96,62 @@ class _SetCacheDirOnImport(importlib.abc.MetaPathFinder):
 
             def exec_module(self, module):
                 loader.exec_module(module)
-                module.CACHE_DIR = directory
+                _configure(module, directory)
 
         spec.loader = Loader()
         return spec
+
+
+#: numba's default locators (``numba.core.caching``), tried after ours
+_NUMBA_LOCATORS = ("UserProvidedCacheLocator", "InTreeCacheLocator", "UserWideCacheLocator",
+                   "IPythonCacheLocator", "ZipCacheLocator")
+LOCATOR = f"{__name__}.PackageCacheLocator"
+
+
+def locator_classes(current: str = "") -> str:
+    """numba's ``CACHE_LOCATOR_CLASSES`` with :class:`PackageCacheLocator` first:
+    after it ``current`` (a user's own setting) or else numba's defaults."""
+    rest = [c.strip() for c in current.split(",") if c.strip() and c.strip() != LOCATOR]
+    return ",".join([LOCATOR] + (rest or list(_NUMBA_LOCATORS)))
+
+
+def _package_locator():
+    """The locator class (built on first use: it subclasses numba's, and this module
+    must not import numba)."""
+    from numba.core import config as numba_config
+    from numba.core.caching import UserProvidedCacheLocator
+
+    class PackageCacheLocator(UserProvidedCacheLocator):
+        """numba's user-directory locator with the subdirectory taken relative to the
+        roll package (``<CACHE_DIR>/roll/<dir>``) instead of a hash of the absolute
+        source directory; files outside the package are left to the next locator."""
+
+        def __init__(self, py_func, py_file):
+            super().__init__(py_func, py_file)
+            rel = Path(py_file).resolve().parent.relative_to(PACKAGE_DIR)
+            self._cache_path = os.path.join(numba_config.CACHE_DIR, "roll", *rel.parts)
+
+        @classmethod
+        def from_function(cls, py_func, py_file):
+            if not Path(py_file).resolve().is_relative_to(PACKAGE_DIR):
+                return None
+            return super().from_function(py_func, py_file)
+
+    PackageCacheLocator.__module__ = __name__
+    return PackageCacheLocator
+
+
+def __getattr__(name):  # numba resolves LOCATOR by attribute lookup on this module
+    if name == "PackageCacheLocator":
+        cls = _package_locator()
+        globals()[name] = cls
+        return cls
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def _configure(ncfg, directory: str) -> None:
+    ncfg.CACHE_DIR = directory
+    ncfg.CACHE_LOCATOR_CLASSES = locator_classes(ncfg.CACHE_LOCATOR_CLASSES)
 
 
 def configure_numba_cache() -> str:
@@ -98,7 +160,7 @@ def configure_numba_cache() -> str:
     directory = cache_dir()
     ncfg = sys.modules.get("numba.core.config")
     if ncfg is not None:
-        ncfg.CACHE_DIR = directory
+        _configure(ncfg, directory)
     else:
         for finder in [f for f in sys.meta_path if isinstance(f, _SetCacheDirOnImport)]:
             sys.meta_path.remove(finder)

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 import yaml
 
-from conftest import SMOKE, copy_repo, output, snakemake
+from conftest import SMOKE, copy_repo, numba_cache_env, output, snakemake
 from roll.io import read_netcdf
 
 pytestmark = pytest.mark.workflow
@@ -78,7 +78,7 @@ def test_interrupted_run_finishes_with_the_same_datasets(smoke_run, tmp_path_fac
     """Kill snakemake (and its jobs) in the middle of the sweeps: no truncated NetCDF
     is left under a final name, and a restart finishes with identical datasets."""
     work = copy_repo(tmp_path_factory.mktemp("interrupted"))
-    env = {k: v for k, v in os.environ.items() if k not in ("NUMBA_CACHE_DIR", "ROLL_NUMBA_CACHE_BASE")}
+    env = numba_cache_env()
     env["PYTHONPATH"] = "src"
     proc = subprocess.Popen([sys.executable, "-m", "snakemake", "-j2", *TARGETS, *SMOKE],
                             cwd=work, env=env, stdout=subprocess.DEVNULL,
