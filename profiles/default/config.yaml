@@ -15,6 +15,14 @@ scheduler: greedy
 # size-based reward orders nothing here (no temp files).
 scheduler-subsample: 16
 scheduler-greedy-omit-prioritize-by-temp-and-input: true
+# Snakemake 9's job-rate limiter (default 100/1s) starts a one-second timer at every
+# scheduling pass that finds ready jobs, and each timer's wake-up is such a pass, so
+# the timers multiply with every finished job: 899 passes for 60 one-second jobs at
+# -j2 (a toy Snakefile), each pass sampling and stat-ing the ready jobs' inputs.  A
+# limit this workflow never reaches, over ten seconds, makes them ten times rarer:
+# Snakemake's own process 150 -> 39 CPU-s in the smoke run (289 jobs, 429 -> 423 s,
+# 2026-12-25).  The last timers can hold Snakemake's exit by up to ten seconds.
+max-jobs-per-timespan: "1000/10s"
 rerun-triggers: [mtime, params, input, software-env, code]
 printshellcmds: true
 keep-going: false

@@ -154,6 +154,8 @@ def test_workflow_profile_is_valid_and_read_by_itself(repo):
     assert "Using workflow specific profile profiles/default" in output(res)
     prof = yaml.safe_load((ROOT / "profiles/default/config.yaml").read_text())
     assert prof["scheduler"] == "greedy" and prof["cores"] == 2
+    # the job-rate limiter's timers (see the profile's note) fire every 10 s, not every 1 s
+    assert prof["max-jobs-per-timespan"] == "1000/10s"
 
 
 # --------------------------------------------------------------------------- #
