@@ -230,3 +230,28 @@ def lib_deps(script):
 KERNELS = "results/cache/numba_kernels.json"
 # the same for the forced kernels of the random-seas stage (rule numba_forced_kernels)
 FORCED_KERNELS = "results/cache/numba_forced_kernels.json"
+
+
+# --------------------------------------------------------------------------- #
+# Scheduler timers.  Snakemake's job-rate limiter starts a timer at every
+# scheduling pass that finds ready jobs (profiles/default sets it to 10 s, see
+# there); the timers are non-daemon threads, so the last ones held Snakemake's
+# exit for up to 10 s after the run.  Once the run is over they have nothing left
+# to wake: cancel them (only these: their function is the scheduler's
+# re-evaluation callback).
+# --------------------------------------------------------------------------- #
+def cancel_scheduler_timers():
+    import threading  # noqa: PLC0415
+
+    for thread in threading.enumerate():
+        if isinstance(thread, threading.Timer) and "_schedule_reevalutation" in getattr(
+                thread.function, "__qualname__", ""):
+            thread.cancel()
+
+
+onsuccess:
+    cancel_scheduler_timers()
+
+
+onerror:
+    cancel_scheduler_timers()
