@@ -5,8 +5,12 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
 import subprocess
 import sys
+from pathlib import Path
+
+import roll
 
 from conftest import ROOT
 
@@ -50,6 +54,16 @@ def test_after_the_warm_up_no_job_compiles_the_lane_kernel(tmp_path):
     assert record["cache_dir"].startswith(str(tmp_path))
     compiled = {k for k, v in record["dispatchers"].items() if v["misses"]}
     assert {"roll.integrate.lanes.lanes_kernel", "roll.integrate.lanes._run_block", "roll.integrate.kernel.advance_step"} <= compiled
+    # The workloads also use the classifier (roll/analysis), which the warm-up does not
+    # compile: copy what this session has cached of it (same source, so the same keyed
+    # directory name), so that the check does not spend its time compiling that; if
+    # nothing is cached yet, the check compiles it, as a job would.
+    keyed = Path(record["cache_dir"])
+    session = Path(roll.NUMBA_CACHE_DIR)
+    assert keyed.name == session.name  # the same source hash
+    if (session / "roll" / "analysis").is_dir():
+        shutil.copytree(session / "roll" / "analysis", keyed / "roll" / "analysis",
+                        dirs_exist_ok=True)
     stats = _run(CHECK, tmp_path)
     # what the warm-up compiled is only loaded now; the rest (classifier, attractor
     # detection, scalar kernel) is compiled by the first job that needs it
