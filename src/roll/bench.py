@@ -29,7 +29,9 @@ Irregular sea (issue 20): for each model the lane kernel (one thread) under a JO
 sea (nu_p = nu = 0.88, gamma = 3.3) on the same initial conditions, beside the harmonic
 lane kernel run in the same chunks of trajectories (the sea's tables are built per
 chunk, outside the timer, to bound memory); the ratio of their RK4 steps/s is printed
-(target >= 0.5), with the tables' time.  Two seas by default: sigma_F = 0.02, which
+twice: whole calls (``forced_batch`` with its checks of the forcing, O(n K) cosines and a
+pass over the table, against ``run_batch``) and the compiled kernels alone (the results'
+``kernel_seconds``; the issue's target >= 0.5 is the kernel's), with the tables' time.  Two seas by default: sigma_F = 0.02, which
 capsizes about as often as the harmonic W (a few per cent), and a / sqrt 2 = 0.0707
 (the variance of a sin(nu tau)), which capsizes nearly every trajectory within a few
 periods: there a lane idles from its capsize to the end of the period (lanes refill at
@@ -143,9 +145,12 @@ def c_reference(limit, z0, w0, periods: int, repeat: int) -> float:
 
 
 def _forced_and_harmonic(P, q0, dq0, fe, periods, num, lane_width, repeat):
-    """((best seconds, result) of forced_batch under ``fe``, the same of the harmonic lane
-    kernel), one thread each, alternated ``repeat`` times."""
-    best = [(np.inf, None), (np.inf, None)]
+    """((best seconds, result, best kernel seconds) of forced_batch under ``fe``, the same
+    of the harmonic lane kernel), one thread each, alternated ``repeat`` times.  The
+    kernel seconds are the results' ``kernel_seconds``: the compiled kernel alone,
+    without forced_batch's checks of the forcing (O(n K) cosines and a pass over the
+    table) or run_batch's set-up."""
+    best = [(np.inf, None, np.inf), (np.inf, None, np.inf)]
     for _ in range(max(1, repeat)):
         for k, run in enumerate((
                 lambda: forced_batch(P, q0, dq0, fe, periods, num, 1, lane_width=lane_width),
@@ -154,7 +159,7 @@ def _forced_and_harmonic(P, q0, dq0, fe, periods, num, lane_width, repeat):
             t0 = time.perf_counter()
             res = run()
             dt = time.perf_counter() - t0
-            best[k] = (min(best[k][0], dt), res)
+            best[k] = (min(best[k][0], dt), res, min(best[k][2], res.kernel_seconds))
     return best[0], best[1]
 
 
@@ -167,7 +172,7 @@ def sea_against_harmonic(P: RollParams, q0, dq0, periods: int, num: Numerics, la
     N = num.effective_steps(P)
     warm = ForcedExcitation.from_sea(sea, 2026, 8, P, 2, num, n_components)  # load the cache
     forced_batch(P, q0[:8], dq0[:8], warm, 2, num, 1, lane_width=lane_width)
-    t_sea = t_harm = t_tab = 0.0
+    t_sea = t_harm = t_tab = k_sea = k_harm = 0.0
     steps_sea = steps_harm = 0.0
     cap_sea = cap_harm = 0
     for s in range(0, len(q0), chunk):
@@ -175,16 +180,19 @@ def sea_against_harmonic(P: RollParams, q0, dq0, periods: int, num: Numerics, la
         t0 = time.perf_counter()
         fe = ForcedExcitation.from_sea(sea, 2026, idx, P, periods, num, n_components)
         t_tab += time.perf_counter() - t0
-        (best_s, rs), (best_h, rh) = _forced_and_harmonic(P, q0[idx], dq0[idx], fe, periods,
-                                                          num, lane_width, repeat)
+        (best_s, rs, kern_s), (best_h, rh, kern_h) = _forced_and_harmonic(
+            P, q0[idx], dq0[idx], fe, periods, num, lane_width, repeat)
         t_sea += best_s
         t_harm += best_h
+        k_sea += kern_s
+        k_harm += kern_h
         steps_sea += _steps(rs, P, N, periods)
         steps_harm += _steps(rh, P, N, periods)
         cap_sea += int(rs.capsized.sum())
         cap_harm += int(rh.capsized.sum())
     return {"sea": steps_sea / t_sea, "harmonic": steps_harm / t_harm,
             "ratio": (steps_sea / t_sea) / (steps_harm / t_harm),
+            "kernel_ratio": (steps_sea / k_sea) / (steps_harm / k_harm),
             "capsized_sea": cap_sea / len(q0), "capsized_harmonic": cap_harm / len(q0),
             "table_seconds": t_tab}
 
@@ -201,7 +209,7 @@ def table_against_harmonic(P: RollParams, q0, dq0, periods: int, num: Numerics,
     _, n_steps = forced_grid(P, periods, num)
     N = n_steps // periods
     row = P.a * sine_table(N)[np.arange(2 * n_steps + 2 * N) % (2 * N)]
-    t_f = t_h = 0.0
+    t_f = t_h = k_f = k_h = 0.0
     same = True
     warm = ForcedExcitation(np.tile(row, (8, 1)), np.full((8, 1), P.nu), np.full((8, 1), P.a),
                             np.full((8, 1), -0.5 * np.pi))
@@ -211,12 +219,14 @@ def table_against_harmonic(P: RollParams, q0, dq0, periods: int, num: Numerics,
         k = len(idx)
         fe = ForcedExcitation(np.tile(row, (k, 1)), np.full((k, 1), P.nu), np.full((k, 1), P.a),
                               np.full((k, 1), -0.5 * np.pi))
-        (best_f, rf), (best_h, rh) = _forced_and_harmonic(P, q0[idx], dq0[idx], fe, periods,
-                                                          num, lane_width, repeat)
+        (best_f, rf, kern_f), (best_h, rh, kern_h) = _forced_and_harmonic(
+            P, q0[idx], dq0[idx], fe, periods, num, lane_width, repeat)
         t_f += best_f
         t_h += best_h
+        k_f += kern_f
+        k_h += kern_h
         same = same and np.array_equal(rf.status, rh.status)
-    return {"ratio": t_h / t_f, "same_status": same}
+    return {"ratio": t_h / t_f, "kernel_ratio": k_h / k_f, "same_status": same}
 
 
 def monte_carlo_throughput(n: int, threads: int, periods: int = 200) -> float:
@@ -321,14 +331,15 @@ def main(argv=None) -> int:
                                         args.repeat)
             print(f"  forced lane kernel on a sin(nu tau) given as a table (same dynamics: same "
                   f"capsizes {tv['same_status']}), 1 thread: {tv['ratio']:.2f} x the harmonic "
-                  f"lane kernel's rate (the per-lane table read)")
+                  f"lane kernel's rate, whole calls (kernels alone {tv['kernel_ratio']:.2f} x)")
         for sigma in (sigmas if args.sea_chunk > 0 else []):
             sv = sea_against_harmonic(P, q0, dq0, args.periods, num, lw, sigma,
                                       args.sea_components, args.sea_chunk, args.repeat)
             print(f"  irregular sea (JONSWAP nu_p = {P.nu}, gamma 3.3, sigma_F = {sigma:.4f}, "
                   f"K = {args.sea_components}), lanes 1 thread: {sv['sea']:12.3e} RK4 steps/s "
                   f"against harmonic {sv['harmonic']:12.3e} in the same chunks: ratio "
-                  f"{sv['ratio']:.2f} (target >= 0.5); capsized {sv['capsized_sea']:.3f} "
+                  f"{sv['ratio']:.2f}, whole calls (forced_batch's checks of the forcing "
+                  f"included); kernels alone {sv['kernel_ratio']:.2f} (target >= 0.5); capsized {sv['capsized_sea']:.3f} "
                   f"(harmonic {sv['capsized_harmonic']:.3f}); tables built in "
                   f"{sv['table_seconds']:.1f} s (not timed)")
         if args.scipy:

@@ -114,6 +114,22 @@ def test_results_do_not_depend_on_chunking():
             assert np.array_equal(getattr(whole, k)[10:20], getattr(part, k), equal_nan=True)
 
 
+def test_results_carry_the_kernel_time_apart_from_the_checks():
+    """kernel_seconds (the benchmarks' kernel-alone time) is the compiled kernel's part of
+    the call: positive and below the whole call's time, for both batch entry points."""
+    import time  # noqa: PLC0415
+
+    P = _params("elastic")
+    q0, dq0 = _starts(P, 40)
+    fe = ForcedExcitation.from_sea(SEA, 3, 40, P, 10, NUM, 64)
+    for run in (lambda: forced_batch(P, q0, dq0, fe, 10, NUM),
+                lambda: run_batch(P, q0, dq0, 10, NUM, kernel="lanes")):
+        t0 = time.perf_counter()
+        res = run()
+        whole = time.perf_counter() - t0
+        assert 0.0 < res.kernel_seconds <= whole
+
+
 @pytest.mark.parametrize("model", ["elastic", "rk"])
 def test_impacts_inside_a_step_lie_on_the_barrier(model):
     """The first impact of each trajectory under a sea: the RK4 substep from the grid

@@ -13,7 +13,8 @@ the lane width or the blocking.  The caller chooses the thread count
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+import time
+from dataclasses import dataclass, field
 
 import numba
 import numpy as np
@@ -69,6 +70,8 @@ class BatchResult:
     strobe: np.ndarray  # (n, keep, 2) last `keep` stroboscopic samples
     impacts_window: np.ndarray  # impacts between the first and last kept sample
     steps_per_period_effective: int = 0  # RK4 steps per period taken (the step guard's m N)
+    #: wall seconds inside the compiled kernel (diagnostics, benchmarks; not compared)
+    kernel_seconds: float = field(default=0.0, compare=False)
 
     @property
     def capsized(self) -> np.ndarray:
@@ -126,6 +129,7 @@ def run_batch(params: RollParams, q0, dq0, periods: int, numerics: Numerics = Nu
     strobe[:] = np.nan
     p = kernel_params(params)
     table = sine_table(N)
+    t_kernel = time.perf_counter()
     if kernel == "scalar":
         _batch_kernel(params.model_id, p, q0, dq0, periods * N, N, table,
                       numerics.max_events_per_step, keep,
@@ -140,7 +144,8 @@ def run_batch(params: RollParams, q0, dq0, periods: int, numerics: Numerics = Nu
                          status, tau_end, n_imp, n_stick, final, strobe, imp_window)
             if progress is not None:
                 progress(order.size)
-    return BatchResult(status, tau_end, n_imp, n_stick, final, strobe, imp_window, N)
+    return BatchResult(status, tau_end, n_imp, n_stick, final, strobe, imp_window, N,
+                       time.perf_counter() - t_kernel)
 
 
 # --------------------------------------------------------------------------- #

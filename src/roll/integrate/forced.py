@@ -19,7 +19,8 @@ keeps going through ``run_batch`` unchanged.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+import time
+from dataclasses import dataclass, field
 
 import numpy as np
 from numba import njit, prange
@@ -103,6 +104,9 @@ class ForcedResult:
     final: np.ndarray  # (n, 2) physical state at the end (NaN unless completed)
     periods_completed: np.ndarray  # whole forcing periods before capsize (survival curves)
     steps_per_period_effective: int = 0
+    #: wall seconds inside the compiled kernel, without the input checks (diagnostics,
+    #: benchmarks; not compared)
+    kernel_seconds: float = field(default=0.0, compare=False)
 
     @property
     def capsized(self) -> np.ndarray:
@@ -267,6 +271,7 @@ def forced_batch(params: RollParams, q0, dq0, forcing: ForcedExcitation, periods
     p = list(kernel_params(params))
     p[P_A] = 1.0  # F replaces a sin(nu tau): the moment is 1 * F
     p = tuple(p)
+    t_kernel = time.perf_counter()
     if kernel == "scalar":
         _forced_scalar(params.model_id, p, q0, dq0, n_steps, N, *fz,
                        numerics.max_events_per_step, status, tau_end, n_imp, final)
@@ -277,9 +282,10 @@ def forced_batch(params: RollParams, q0, dq0, forcing: ForcedExcitation, periods
                      numerics.max_events_per_step, 0, lane_width, n_blocks, status, tau_end,
                      n_imp, np.zeros(n, np.int64), final, np.zeros((n, 0, 2)),
                      np.zeros(n, np.int64), fz)
+    t_kernel = time.perf_counter() - t_kernel
     done = np.floor(tau_end / (N * h)).astype(np.int64)
     done = np.where(status == 0, periods, np.minimum(done, periods))
-    return ForcedResult(status, tau_end, n_imp, final, done, N)
+    return ForcedResult(status, tau_end, n_imp, final, done, N, t_kernel)
 
 
 def forced_record(params: RollParams, q0: float, dq0: float, forcing: ForcedExcitation,
