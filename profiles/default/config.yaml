@@ -21,7 +21,8 @@ scheduler-greedy-omit-prioritize-by-temp-and-input: true
 # -j2 (a toy Snakefile), each pass sampling and stat-ing the ready jobs' inputs.  A
 # limit this workflow never reaches, over ten seconds, makes them ten times rarer:
 # Snakemake's own process 150 -> 39 CPU-s in the smoke run (289 jobs, 429 -> 423 s,
-# 2026-12-25).  The last timers can hold Snakemake's exit by up to ten seconds.
+# 2026-12-25).  The timers are non-daemon threads; the workflow cancels them when the
+# run ends (workflow/rules/common.smk), so they do not hold Snakemake's exit.
 max-jobs-per-timespan: "1000/10s"
 rerun-triggers: [mtime, params, input, software-env, code]
 printshellcmds: true

@@ -31,11 +31,12 @@ lane kernel run in the same chunks of trajectories (the sea's tables are built p
 chunk, outside the timer, to bound memory); the ratio of their RK4 steps/s is printed
 twice: whole calls (``forced_batch`` with its checks of the forcing, O(n K) cosines and a
 pass over the table, against ``run_batch``) and the compiled kernels alone (the results'
-``kernel_seconds``; the issue's target >= 0.5 is the kernel's), with the tables' time.  Two seas by default: sigma_F = 0.02, which
-capsizes about as often as the harmonic W (a few per cent), and a / sqrt 2 = 0.0707
-(the variance of a sin(nu tau)), which capsizes nearly every trajectory within a few
-periods: there a lane idles from its capsize to the end of the period (lanes refill at
-period boundaries), which the steps/s of the survivors does not count.
+``kernel_seconds``; the issue's target >= 0.5 is the kernel's), with the tables' time.
+Two seas by default: sigma_F = 0.02, which capsizes about as often as the harmonic W
+(a few per cent), and a / sqrt 2 = 0.0707 (the variance of a sin(nu tau)), which
+capsizes nearly every trajectory within a few periods: there a lane idles from its
+capsize to the end of the period (lanes refill at period boundaries), which the steps/s
+of the survivors does not count.
 Beside them, the forced lane kernel with a sin(nu tau) given as every trajectory's table:
 the same dynamics as the harmonic run, so its ratio is the forced variant's own cost.
 ``--sea-chunk 0`` skips these.
@@ -339,8 +340,9 @@ def main(argv=None) -> int:
                   f"K = {args.sea_components}), lanes 1 thread: {sv['sea']:12.3e} RK4 steps/s "
                   f"against harmonic {sv['harmonic']:12.3e} in the same chunks: ratio "
                   f"{sv['ratio']:.2f}, whole calls (forced_batch's checks of the forcing "
-                  f"included); kernels alone {sv['kernel_ratio']:.2f} (target >= 0.5); capsized {sv['capsized_sea']:.3f} "
-                  f"(harmonic {sv['capsized_harmonic']:.3f}); tables built in "
+                  f"included); kernels alone {sv['kernel_ratio']:.2f} (target >= 0.5); "
+                  f"capsized {sv['capsized_sea']:.3f} (harmonic {sv['capsized_harmonic']:.3f}); "
+                  f"tables built in "
                   f"{sv['table_seconds']:.1f} s (not timed)")
         if args.scipy:
             k = min(args.scipy, len(q0))

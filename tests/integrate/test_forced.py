@@ -1,5 +1,6 @@
 """The kernels under a per-trajectory forcing F(tau): roll.integrate.forced (issue 20)."""
 import math
+import time
 
 import numba
 import numpy as np
@@ -117,8 +118,6 @@ def test_results_do_not_depend_on_chunking():
 def test_results_carry_the_kernel_time_apart_from_the_checks():
     """kernel_seconds (the benchmarks' kernel-alone time) is the compiled kernel's part of
     the call: positive and below the whole call's time, for both batch entry points."""
-    import time  # noqa: PLC0415
-
     P = _params("elastic")
     q0, dq0 = _starts(P, 40)
     fe = ForcedExcitation.from_sea(SEA, 3, 40, P, 10, NUM, 64)
