@@ -53,7 +53,7 @@ def test_after_the_warm_up_no_job_compiles_the_lane_kernel(tmp_path):
                   "print(json.dumps(compile_lanes_kernel()))", tmp_path)
     assert record["cache_dir"].startswith(str(tmp_path))
     compiled = {k for k, v in record["dispatchers"].items() if v["misses"]}
-    assert {"roll.integrate.lanes.lanes_kernel", "roll.integrate.lanes._run_block", "roll.integrate.kernel.advance_step"} <= compiled
+    assert {"roll.integrate.lanes.lanes_kernel", "roll.integrate.lanes.run_block", "roll.integrate.kernel.advance_step"} <= compiled
     # The workloads also use the classifier (roll/analysis), which the warm-up does not
     # compile: copy what this session has cached of it (same source, so the same keyed
     # directory name), so that the check does not spend its time compiling that; if

@@ -20,7 +20,7 @@ import numba
 import numpy as np
 from numba import njit, prange
 
-from roll.integrate.kernel import initial_state, integrate_kernel
+from roll.integrate.kernel import initial_state, initial_states, integrate_kernel
 from roll.integrate.lanes import lanes_kernel
 from roll.integrate.rk4 import sine_table
 from roll.params import P_NU, Numerics, ParameterError, RollParams, check_periods
@@ -135,13 +135,16 @@ def run_batch(params: RollParams, q0, dq0, periods: int, numerics: Numerics = Nu
                       numerics.max_events_per_step, keep,
                       status, tau_end, n_imp, n_stick, final, strobe, imp_window)
     elif n:
+        x_init = initial_states(params.model_id, q0, dq0, p)
+        final_native = np.zeros((n, 3))
         step = n if progress is None else max(4 * threads * lane_width, -(-n // 100))
         for start in range(0, n, step):
             order = np.arange(start, min(start + step, n))
             n_blocks = max(1, min(4 * threads, -(-order.size // lane_width)))
-            lanes_kernel(params.model_id, p, q0, dq0, order, periods * N, N, table,
+            lanes_kernel(params.model_id, p, x_init, order, periods * N, N, table,
                          numerics.max_events_per_step, keep, lane_width, n_blocks,
-                         status, tau_end, n_imp, n_stick, final, strobe, imp_window)
+                         status, tau_end, n_imp, n_stick, final, final_native, strobe,
+                         imp_window, None)
             if progress is not None:
                 progress(order.size)
     return BatchResult(status, tau_end, n_imp, n_stick, final, strobe, imp_window, N,

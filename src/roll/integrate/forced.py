@@ -27,7 +27,7 @@ from numba import njit, prange
 
 from roll.integrate.batch import DEFAULT_LANE_WIDTH, KERNELS, set_threads
 from roll.excitation.realisation import interpolation_bound
-from roll.integrate.kernel import initial_state, integrate_kernel
+from roll.integrate.kernel import initial_state, initial_states, integrate_kernel
 from roll.integrate.lanes import lanes_kernel
 from roll.models import kernel_params, to_physical
 from roll.params import P_A, Numerics, ParameterError, RollParams, check_periods
@@ -278,10 +278,10 @@ def forced_batch(params: RollParams, q0, dq0, forcing: ForcedExcitation, periods
     elif n:
         order = np.arange(n)
         n_blocks = max(1, min(4 * threads, -(-n // lane_width)))
-        lanes_kernel(params.model_id, p, q0, dq0, order, n_steps, N, np.zeros(2 * N),
-                     numerics.max_events_per_step, 0, lane_width, n_blocks, status, tau_end,
-                     n_imp, np.zeros(n, np.int64), final, np.zeros((n, 0, 2)),
-                     np.zeros(n, np.int64), fz)
+        lanes_kernel(params.model_id, p, initial_states(params.model_id, q0, dq0, p), order,
+                     n_steps, N, np.zeros(2 * N), numerics.max_events_per_step, 0, lane_width,
+                     n_blocks, status, tau_end, n_imp, np.zeros(n, np.int64), final,
+                     np.zeros((n, 3)), np.zeros((n, 0, 2)), np.zeros(n, np.int64), fz)
     t_kernel = time.perf_counter() - t_kernel
     done = np.floor(tau_end / (N * h)).astype(np.int64)
     done = np.where(status == 0, periods, np.minimum(done, periods))

@@ -375,3 +375,16 @@ def initial_state(model, q0, dq0, p):
     """Native (mode, x0, x1) from physical (q0, q0')."""
     f0 = -restoring(q0, p) + 0.0
     return M.from_physical(model, q0, dq0, f0, p)
+
+
+@njit(cache=True)
+def initial_states(model, q0s, dq0s, p):
+    """Native states (n, 3) = (mode, x0, x1) of physical (q0s[i], dq0s[i]), by
+    :func:`initial_state`: the starting states the lane kernel takes."""
+    out = np.empty((q0s.shape[0], 3))
+    for i in range(q0s.shape[0]):
+        mode, x0, x1 = initial_state(model, q0s[i], dq0s[i], p)
+        out[i, 0] = mode
+        out[i, 1] = x0
+        out[i, 2] = x1
+    return out

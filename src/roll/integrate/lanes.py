@@ -48,7 +48,7 @@ from roll import models as M
 from roll.integrate.events import hermite_extremum, surface_coeffs, surface_values
 from roll.integrate.kernel import (
     F_K0, F_K1, F_TEND, F_X0, F_X1, I_MODE, I_NIMP, I_NSTICK, I_STATUS, I_STUCK,
-    STATUS_OK, advance_step, init_state, initial_state,
+    STATUS_OK, advance_step, init_state,
 )
 from roll.integrate.forcing import arrival_step
 from roll.integrate.rk4 import rk4
@@ -262,10 +262,16 @@ def _move_lane(S, cur, src, dst, ist, fst, lane_traj, lane_n0, lane_imp0, specia
 
 
 @njit(cache=True)
-def _run_block(model, p, q0s, dq0s, order, start, stop, stride, n_steps, N, table,
-               max_events, keep, L, status, tau_end, n_imp, n_stick, final, strobe_keep,
-               imp_window, forcing):
+def run_block(model, p, x_init, order, start, stop, stride, n_steps, N, table,
+               max_events, keep, L, status, tau_end, n_imp, n_stick, final, final_native,
+               strobe_keep, imp_window, forcing):
     """Integrate trajectories order[start:stop:stride] in L lockstep lanes (one thread).
+
+    Trajectory i starts at tau = 0 from the native state ``x_init[i]`` = (mode, x0, x1)
+    (:func:`roll.integrate.kernel.initial_states` makes them from physical ones) and,
+    where it completes, leaves its physical end state in ``final[i]`` and its native
+    one in ``final_native[i]`` (the scalar kernel's (mode, x0, x1) return values), so
+    that a caller can go on from it (:mod:`roll.analysis.lyapunov`'s final run).
 
     The lane state lives in ``S`` (see the module docstring); ``ist``/``fst`` rows
     hold the rest of a lane's scalar-kernel state and are synchronised with ``S``
@@ -357,6 +363,9 @@ def _run_block(model, p, q0s, dq0s, order, start, stop, stride, n_steps, N, tabl
                         qf, dqf = M.to_physical(model, md, x0, x1, p)
                         final[i, 0] = qf
                         final[i, 1] = dqf
+                        final_native[i, 0] = md
+                        final_native[i, 1] = x0
+                        final_native[i, 2] = x1
                     if ist[l, I_STUCK] != 0 and ok:
                         n_stuck[l // W] -= 1
                     lane_traj[l] = -1
@@ -378,7 +387,9 @@ def _run_block(model, p, q0s, dq0s, order, start, stop, stride, n_steps, N, tabl
                     # refill at the period boundary, where the forcing phase is zero
                     i = order[nxt]
                     nxt += stride
-                    m0, a0, a1 = initial_state(model, q0s[i], dq0s[i], p)
+                    m0 = int(x_init[i, 0])
+                    a0 = x_init[i, 1]
+                    a1 = x_init[i, 2]
                     if forcing is None:
                         init_state(model, p, m0, a0, a1, tbl, ist_v[6 * l:6 * l + 6],
                                    fst_v[6 * l:6 * l + 6])
@@ -539,15 +550,16 @@ def _run_block(model, p, q0s, dq0s, order, start, stop, stride, n_steps, N, tabl
 
 
 @njit(parallel=True, cache=True)
-def lanes_kernel(model, p, q0s, dq0s, order, n_steps, N, table, max_events, keep, L,
-                 n_blocks, status, tau_end, n_imp, n_stick, final, strobe_keep, imp_window,
-                 forcing=None):
+def lanes_kernel(model, p, x_init, order, n_steps, N, table, max_events, keep, L,
+                 n_blocks, status, tau_end, n_imp, n_stick, final, final_native, strobe_keep,
+                 imp_window, forcing=None):
     """Deal ``order`` round-robin into ``n_blocks`` blocks (which balances blocks
     whose trajectories differ in length, e.g. where capsizes cluster on the grid),
-    one lane block each.  ``forcing``: None (harmonic, the sine ``table``) or each
-    trajectory's own forcing (see :func:`_run_block`)."""
+    one lane block each.  ``x_init``: native initial states (n, 3); ``forcing``:
+    None (harmonic, the sine ``table``) or each trajectory's own forcing (see
+    :func:`run_block`)."""
     n = order.shape[0]
     for b in prange(n_blocks):
-        _run_block(model, p, q0s, dq0s, order, np.int64(b), n, np.int64(n_blocks), n_steps,
+        run_block(model, p, x_init, order, np.int64(b), n, np.int64(n_blocks), n_steps,
                    N, table, max_events, keep, L, status, tau_end, n_imp, n_stick, final,
-                   strobe_keep, imp_window, forcing)
+                   final_native, strobe_keep, imp_window, forcing)
