@@ -137,7 +137,7 @@ def test_numba_kernels_imports_only_what_its_users_import(repo):
                                  and Path(f).is_relative_to(repo) else f for f in files})
     for name, needed in (("numba_kernels", {"basin_sweep", "basin_sweep_sf", "map_sweep",
                                             "convergence", "bifurcation_sweep", "panel_search",
-                                            "regime_claims"}),
+                                            "simulate_settled", "regime_claims"}),
                          ("numba_forced_kernels", {"random_seas_sweep", "first_passage"})):
         users = {rule for rule, files in inputs.items() if f"results/cache/{name}.json" in files}
         assert needed <= users, (name, users)

@@ -49,6 +49,7 @@ rule simulate_settled:
     the classifier's settling time on (the window the row's regime names)."""
     input:
         lib=lib_deps("workflow/scripts/simulate_settled.py"),
+        kernels=KERNELS,
     output:
         "results/sims/{case}.nc",
     params:
