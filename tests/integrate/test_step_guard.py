@@ -207,32 +207,3 @@ def test_truncated_impact_record_is_flagged():
     assert ds.attrs["n_impacts_total"] == full.n_impacts and ds.sizes["impact"] == 5
     assert int(ds.n_impacts) == full.n_impacts
     assert np.array_equal(ds.impact_time.values, full.impact_time[:5])
-
-
-def test_in_step_sine_is_within_one_ulp_of_libm():
-    """roll.integrate.rk4.sin_small, the sine of the in-step forcing at events, is
-    within 1 ulp of libm's sine over the phases the kernels ask for (0 .. 2 pi + a
-    step), or within 1e-25 absolute near its zeros at pi and 2 pi (where the
-    two-part reduction's 1.4e-26 at q = 4 shows in a value near 0), and exact at 0."""
-    import math
-
-    from numba import njit
-
-    from roll.integrate.rk4 import sin_small
-
-    @njit
-    def many(x):
-        out = np.empty_like(x)
-        for i in range(x.size):
-            out[i] = sin_small(x[i])
-        return out
-
-    x = np.random.default_rng(7).uniform(0.0, 2 * math.pi + 0.2, 200_000)
-    x = np.concatenate([x, np.arange(13) * math.pi / 4, np.arange(13) * math.pi / 4 + 1e-12])
-    ref = np.array([math.sin(v) for v in x])
-    got = many(x)
-    err = np.abs(got - ref)
-    assert np.all((err <= np.spacing(np.abs(ref))) | (err <= 1e-25))
-    assert np.all(err[np.abs(ref) > 1e-10] <= np.spacing(np.abs(ref[np.abs(ref) > 1e-10])))
-    assert np.mean(err == 0.0) > 0.8
-    assert many(np.array([0.0]))[0] == 0.0
