@@ -80,11 +80,11 @@ def check_initial_conditions(params: RollParams, q0, dq0):
 
 
 @njit(cache=True)
-def _record_period(model, p, T, done, j, ok, t_end, ni, qf, dqf, strobe, imp_count, res):
+def _record_period(T, done, j, ok, t_end, ni, qf, dqf, strobe, imp_count, res):
     """Book period done + j of the reference (status ``ok``, capsize time ``t_end``
     within the period, ``ni`` impacts, physical end state): the stroboscopic sample
-    and the period's impact count; on a capsize the status, the capsize time and
-    NaN samples to the end.  Returns whether the reference goes on."""
+    and the period's impact count; on a capsize the capsize time and NaN samples to
+    the end (the caller books the status).  Returns whether the reference goes on."""
     k = done + j
     imp_count[k] = ni
     if ok:
@@ -168,8 +168,8 @@ def _final_run(model, p, K, q0, dq0, periods, renorm, d0, N, table, max_events,
                                    seg, imp_t, imp_t, imp_t, nodense, max_events)
             ok = out[0] == STATUS_OK
             res[R_NIMP] += out[5]
-            alive = _record_period(model, p, T, done, j, ok, out[1], out[5], seg[1, 0],
-                                   seg[1, 1], strobe, imp_count, res)
+            alive = _record_period(T, done, j, ok, out[1], out[5], seg[1, 0], seg[1, 1],
+                                   strobe, imp_count, res)
             if not alive:
                 res[R_STATUS] = out[0]
                 break
@@ -271,9 +271,8 @@ def _final_group(model, p, K, q0s, dq0s, lo, hi, periods, renorm, d0, N, table,
                 i = lo + g
                 ok = status[g] == STATUS_OK
                 res[i, R_NIMP] += n_imp[g]
-                if not _record_period(model, p, T, done, j, ok, tau_end[g], n_imp[g],
-                                      final[g, 0], final[g, 1], strobe[i], imp_count[i],
-                                      res[i]):
+                if not _record_period(T, done, j, ok, tau_end[g], n_imp[g], final[g, 0],
+                                      final[g, 1], strobe[i], imp_count[i], res[i]):
                     res[i, R_STATUS] = status[g]
                     res[i, R_DONE] = done
                     alive[g] = False

@@ -263,8 +263,8 @@ def _move_lane(S, cur, src, dst, ist, fst, lane_traj, lane_n0, lane_imp0, specia
 
 @njit(cache=True)
 def run_block(model, p, x_init, order, start, stop, stride, n_steps, N, table,
-               max_events, keep, L, status, tau_end, n_imp, n_stick, final, final_native,
-               strobe_keep, imp_window, forcing):
+              max_events, keep, L, status, tau_end, n_imp, n_stick, final, final_native,
+              strobe_keep, imp_window, forcing):
     """Integrate trajectories order[start:stop:stride] in L lockstep lanes (one thread).
 
     Trajectory i starts at tau = 0 from the native state ``x_init[i]`` = (mode, x0, x1)
@@ -561,5 +561,5 @@ def lanes_kernel(model, p, x_init, order, n_steps, N, table, max_events, keep, L
     n = order.shape[0]
     for b in prange(n_blocks):
         run_block(model, p, x_init, order, np.int64(b), n, np.int64(n_blocks), n_steps,
-                   N, table, max_events, keep, L, status, tau_end, n_imp, n_stick, final,
-                   final_native, strobe_keep, imp_window, forcing)
+                  N, table, max_events, keep, L, status, tau_end, n_imp, n_stick, final,
+                  final_native, strobe_keep, imp_window, forcing)
