@@ -99,6 +99,14 @@ def _record_period(T, done, j, ok, t_end, ni, qf, dqf, strobe, imp_count, res):
 
 
 @njit(cache=True)
+def _seed_companion(model, p, K, u0, mode, x0, x1, parity):
+    """The companion's first native state and parity: the reference's continuous
+    state displaced by (u0, u0), u0 = d0 / sqrt 2."""
+    s, v = to_continuous(model, mode, x0, x1, parity, K, p)
+    return from_continuous(model, s + u0, v + u0, K, p)
+
+
+@njit(cache=True)
 def _renormalise(model, p, K, d0, u0, mode, x0, x1, parity, comp_ok, ym, y0, y1, ypar,
                  first_half, res):
     """The Benettin step at the end of an interval: the log growth of the companion's
@@ -145,9 +153,8 @@ def _final_run(model, p, K, q0, dq0, periods, renorm, d0, N, table, max_events,
     T = 2.0 * math.pi / p[P_NU]
     mode, x0, x1 = initial_state(model, q0, dq0, p)
     parity = 1.0
-    s, v = to_continuous(model, mode, x0, x1, parity, K, p)
     u0 = d0 / math.sqrt(2.0)
-    ym, y0, y1, ypar = from_continuous(model, s + u0, v + u0, K, p)
+    ym, y0, y1, ypar = _seed_companion(model, p, K, u0, mode, x0, x1, parity)
     seg = np.empty((2, 2))
     nostrobe = np.empty((0, 2))
     imp_t = np.empty(0)
@@ -224,8 +231,7 @@ def _final_group(model, p, K, q0s, dq0s, lo, hi, periods, renorm, d0, N, table,
         x_init[g, 0] = md
         x_init[g, 1] = ref[g, 1]
         x_init[g, 2] = ref[g, 2]
-        s, v = to_continuous(model, md, ref[g, 1], ref[g, 2], 1.0, K, p)
-        ym, y0, y1, yp = from_continuous(model, s + u0, v + u0, K, p)
+        ym, y0, y1, yp = _seed_companion(model, p, K, u0, md, ref[g, 1], ref[g, 2], 1.0)
         x_init[G + g, 0] = ym
         x_init[G + g, 1] = y0
         x_init[G + g, 2] = y1
