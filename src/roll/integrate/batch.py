@@ -20,23 +20,26 @@ import numba
 import numpy as np
 from numba import njit, prange
 
-from roll.integrate.kernel import initial_state, initial_states, integrate_kernel
+from roll.integrate.kernel import STATUS_OK, initial_states, integrate_kernel
 from roll.integrate.lanes import lanes_kernel
 from roll.integrate.rk4 import sine_table
 from roll.params import P_NU, Numerics, ParameterError, RollParams, check_periods
-from roll.models import kernel_params
+from roll.models import kernel_params, mode_meanings
 
 
 @njit(parallel=True, cache=True)
-def _batch_kernel(model, p, q0s, dq0s, n_steps, N, table, max_events, keep,
-                  status, tau_end, n_imp, n_stick, final, strobe_keep, imp_window):
-    n = q0s.shape[0]
+def _batch_kernel(model, p, x_init, n_steps, N, table, max_events, keep,
+                  status, tau_end, n_imp, n_stick, final, final_native, strobe_keep,
+                  imp_window):
+    n = x_init.shape[0]
     n_periods = n_steps // N
     T = 2.0 * np.pi / p[P_NU]
     t_window = (n_periods + 1 - keep) * T * (1.0 - 1e-15) if keep > 1 else np.inf
     cap = 64 * n_periods + 64
     for i in prange(n):
-        mode, x0, x1 = initial_state(model, q0s[i], dq0s[i], p)
+        mode = int(x_init[i, 0])
+        x0 = x_init[i, 1]
+        x1 = x_init[i, 2]
         strobe = np.full((n_periods + 1, 2), np.nan)
         imp_t = np.empty(cap)
         imp_v = np.empty(cap)
@@ -54,6 +57,10 @@ def _batch_kernel(model, p, q0s, dq0s, n_steps, N, table, max_events, keep,
         n_stick[i] = out[6]
         final[i, 0] = strobe[n_periods, 0]
         final[i, 1] = strobe[n_periods, 1]
+        if out[0] == STATUS_OK:
+            final_native[i, 0] = out[2]
+            final_native[i, 1] = out[3]
+            final_native[i, 2] = out[4]
         for k in range(keep):
             strobe_keep[i, k, 0] = strobe[n_periods + 1 - keep + k, 0]
             strobe_keep[i, k, 1] = strobe[n_periods + 1 - keep + k, 1]
@@ -69,6 +76,9 @@ class BatchResult:
     final: np.ndarray  # (n, 2) physical state at the end (NaN if capsized)
     strobe: np.ndarray  # (n, keep, 2) last `keep` stroboscopic samples
     impacts_window: np.ndarray  # impacts between the first and last kept sample
+    #: (n, 3) native end state (mode, x0, x1) where the run completed (else NaN):
+    #: ``run_batch(..., native=final_native)`` continues it exactly
+    final_native: np.ndarray
     steps_per_period_effective: int = 0  # RK4 steps per period taken (the step guard's m N)
     #: wall seconds inside the compiled kernel (diagnostics, benchmarks; not compared)
     kernel_seconds: float = field(default=0.0, compare=False)
@@ -94,8 +104,19 @@ DEFAULT_LANE_WIDTH = 64
 
 def run_batch(params: RollParams, q0, dq0, periods: int, numerics: Numerics = Numerics(),
               threads: int = 1, keep_periods: int = 0, kernel: str = "lanes",
-              lane_width: int = DEFAULT_LANE_WIDTH, progress=None) -> BatchResult:
+              lane_width: int = DEFAULT_LANE_WIDTH, progress=None, native=None) -> BatchResult:
     """Integrate every (q0[i], dq0[i]) for ``periods`` forcing periods.
+
+    ``native``, in place of ``q0``/``dq0`` (then both None): native states (n, 3) =
+    (mode, x0, x1) to start from, e.g. an earlier run's :attr:`BatchResult.final_native`.
+    Each run starts at forcing phase zero, so a run of P1 periods continued for P2
+    more from its ``final_native`` is the run of P1 + P2 periods, step for step and
+    bit for bit (the state carries the mode, and the forcing phase is all the time
+    the step arithmetic uses), except that its ``tau_end`` counts from the
+    continuation's start and a stick that spanned the start would be counted again
+    in ``n_sticks`` (none can while the restoring moment R(q_i) < 0, q_i inside the
+    vanishing-stability angle: at phase zero the forcing is zero and R pushes the
+    ship off the barrier, which ends a stick).
 
     ``progress``, if given, is called with the number of trajectories finished
     after each chunk (the lane kernel then runs in about 100 chunks; every
@@ -109,34 +130,37 @@ def run_batch(params: RollParams, q0, dq0, periods: int, numerics: Numerics = Nu
     check_periods("lane_width", lane_width, 1, 4096)
     periods = check_periods("periods", periods, 1)
     keep = check_periods("keep_periods", keep_periods, 0, periods + 1)
-    q0 = np.ascontiguousarray(q0, dtype=float).ravel()
-    dq0 = np.ascontiguousarray(dq0, dtype=float).ravel()
-    if q0.shape != dq0.shape:
-        raise ParameterError("q0 and dq0 must have the same length", "q0")
-    if q0.size and (np.any(q0 < params.qi) or np.any(q0 >= params.q_capsize)):
-        raise ParameterError(f"q0 out of range: allowed [qi, q_capsize) = [{params.qi}, {params.q_capsize})", "q0")
+    p = kernel_params(params)
+    if native is None:
+        q0 = np.ascontiguousarray(q0, dtype=float).ravel()
+        dq0 = np.ascontiguousarray(dq0, dtype=float).ravel()
+        if q0.shape != dq0.shape:
+            raise ParameterError("q0 and dq0 must have the same length", "q0")
+        if q0.size and (np.any(q0 < params.qi) or np.any(q0 >= params.q_capsize)):
+            raise ParameterError(f"q0 out of range: allowed [qi, q_capsize) = [{params.qi}, {params.q_capsize})", "q0")
+        x_init = initial_states(params.model_id, q0, dq0, p)
+    else:
+        if q0 is not None or dq0 is not None:
+            raise ParameterError("give q0 and dq0 or native, not both", "native")
+        x_init = check_native(params, native)
     N = numerics.effective_steps(params)
     set_threads(threads)
-    n = q0.size
+    n = x_init.shape[0]
     status = np.zeros(n, np.int8)
     tau_end = np.zeros(n)
     n_imp = np.zeros(n, np.int64)
     n_stick = np.zeros(n, np.int64)
-    final = np.zeros((n, 2))
-    strobe = np.zeros((n, keep, 2))
+    final = np.full((n, 2), np.nan)
+    final_native = np.full((n, 3), np.nan)
+    strobe = np.full((n, keep, 2), np.nan)
     imp_window = np.zeros(n, np.int64)
-    final[:] = np.nan
-    strobe[:] = np.nan
-    p = kernel_params(params)
     table = sine_table(N)
     t_kernel = time.perf_counter()
     if kernel == "scalar":
-        _batch_kernel(params.model_id, p, q0, dq0, periods * N, N, table,
-                      numerics.max_events_per_step, keep,
-                      status, tau_end, n_imp, n_stick, final, strobe, imp_window)
+        _batch_kernel(params.model_id, p, x_init, periods * N, N, table,
+                      numerics.max_events_per_step, keep, status, tau_end, n_imp, n_stick,
+                      final, final_native, strobe, imp_window)
     elif n:
-        x_init = initial_states(params.model_id, q0, dq0, p)
-        final_native = np.zeros((n, 3))
         step = n if progress is None else max(4 * threads * lane_width, -(-n // 100))
         for start in range(0, n, step):
             order = np.arange(start, min(start + step, n))
@@ -147,8 +171,26 @@ def run_batch(params: RollParams, q0, dq0, periods: int, numerics: Numerics = Nu
                          imp_window, None)
             if progress is not None:
                 progress(order.size)
-    return BatchResult(status, tau_end, n_imp, n_stick, final, strobe, imp_window, N,
-                       time.perf_counter() - t_kernel)
+    return BatchResult(status, tau_end, n_imp, n_stick, final, strobe, imp_window,
+                       final_native, N, time.perf_counter() - t_kernel)
+
+
+def check_native(params: RollParams, native) -> np.ndarray:
+    """``native`` as a C-contiguous (n, 3) float array of native states (mode, x0,
+    x1) of ``params``'s model, or one line naming what is wrong: a mode the model
+    does not have or a non-finite coordinate."""
+    x = np.ascontiguousarray(native, dtype=float)
+    if x.ndim != 2 or x.shape[1] != 3:
+        raise ParameterError(f"native must have shape (n, 3) (mode, x0, x1), got {x.shape}",
+                             "native")
+    if not np.all(np.isfinite(x)):
+        raise ParameterError("native holds a non-finite state (a trajectory that did not "
+                             "complete has none to continue)", "native")
+    modes = np.arange(len(mode_meanings(params.model)))
+    if not np.all(np.isin(x[:, 0], modes)):
+        raise ParameterError(f"native: mode out of range: allowed the integers [0, "
+                             f"{modes[-1]}] of model {params.model}", "native")
+    return x
 
 
 # --------------------------------------------------------------------------- #

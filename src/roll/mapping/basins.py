@@ -17,7 +17,7 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from roll.integrate.batch import run_batch
+from roll.integrate.batch import BatchResult, run_batch
 from roll.integrate.kernel import STATUS_MEANINGS
 from roll.io import flag_attrs, var_attrs
 from roll.mapping.attractors import LABEL_CAPSIZED, LABEL_OUTSIDE, label_attractors
@@ -27,7 +27,8 @@ from roll.physics import grazing_energy
 from roll.models import restitution
 
 __all__ = ["BASIN_OUTSIDE", "BASIN_SAFE", "BASIN_CAPSIZED", "BASIN_MEANINGS", "LABEL_OTHER",
-           "stability_fraction", "basin_sweep", "compute_basin", "convergence_study"]
+           "stability_fraction", "basin_sweep", "basin_sweep_pair", "compute_basin",
+           "convergence_study"]
 
 BASIN_OUTSIDE, BASIN_SAFE, BASIN_CAPSIZED = 0, 1, 2
 BASIN_MEANINGS = "outside_grazing_orbit safe capsized"
@@ -47,12 +48,55 @@ def stability_fraction(n_safe: int, n_inside: int) -> tuple[float, float]:
 
 
 def _one_basin(params, z0, dz0, inside, periods, numerics, threads, window, max_attractors,
-               progress=None):
-    """Arrays of one basin (one forcing amplitude) on a prepared grid."""
+               progress=None, start=None):
+    """Arrays of one basin (one forcing amplitude) on a prepared grid; ``start``: the
+    run (:class:`roll.integrate.batch.BatchResult`) of the inside points after
+    ``start_periods`` periods to continue, as (result, start_periods)."""
     iz, iv = np.nonzero(inside)
     keep = min(window, periods + 1)
-    res = run_batch(params, z0[iz] + params.qi, dz0[iv], periods, numerics, threads,
-                    keep_periods=keep, progress=progress)
+    if start is None:
+        res = run_batch(params, z0[iz] + params.qi, dz0[iv], periods, numerics, threads,
+                        keep_periods=keep, progress=progress)
+    else:
+        res = _continued(params, *start, periods, numerics, threads, keep, progress)
+    return _basin_arrays(inside, res, max_attractors)
+
+
+def _continued(params, base, base_periods, periods, numerics, threads, keep, progress):
+    """The run of ``periods`` periods of the trajectories of ``base`` (a run of
+    ``base_periods``): those that completed it go on from their native end states
+    (:func:`roll.integrate.batch.run_batch`'s ``native``: step for step the longer
+    run), the others keep their outcome.  ``tau_end`` of a survivor is the longer
+    run's own (n_steps h), of a later capsize base_periods T + the continuation's
+    (equal to rounding); the kept window must lie in the continuation."""
+    rest = periods - base_periods
+    if rest < 1 or keep > rest + 1:
+        raise ParameterError(f"a run of {periods} periods cannot continue one of "
+                             f"{base_periods} with a window of {keep} samples: allowed "
+                             f"periods >= {base_periods + max(1, keep - 1)}", "periods")
+    alive = np.flatnonzero(base.status == 0)
+    out = run_batch(params, None, None, rest, numerics, threads, keep_periods=keep,
+                    progress=progress, native=base.final_native[alive])
+    n = base.status.size
+    status, tau_end = base.status.copy(), base.tau_end.copy()
+    n_imp, n_stick = base.n_impacts.copy(), base.n_sticks.copy()
+    final, final_native = np.full((n, 2), np.nan), np.full((n, 3), np.nan)
+    strobe, imp_window = np.full((n, keep, 2), np.nan), np.zeros(n, np.int64)
+    N = out.steps_per_period_effective
+    status[alive] = out.status
+    tau_end[alive] = np.where(out.status == 0, periods * N * (2.0 * np.pi / params.nu / N),
+                              base_periods * params.period + out.tau_end)
+    n_imp[alive] += out.n_impacts
+    n_stick[alive] += out.n_sticks
+    final[alive], final_native[alive] = out.final, out.final_native
+    strobe[alive], imp_window[alive] = out.strobe, out.impacts_window
+    return BatchResult(status, tau_end, n_imp, n_stick, final, strobe, imp_window,
+                       final_native, N, base.kernel_seconds + out.kernel_seconds)
+
+
+def _basin_arrays(inside, res, max_attractors):
+    """Arrays of one basin from the run ``res`` of its inside points."""
+    iz, iv = np.nonzero(inside)
     shape = inside.shape
     basin = np.full(shape, BASIN_OUTSIDE, np.int8)
     basin[iz, iv] = np.where(res.capsized, BASIN_CAPSIZED, BASIN_SAFE)
@@ -104,15 +148,71 @@ def basin_sweep(params: RollParams, a_values, n: int, periods: int,
     given, is called with the number of trajectories finished (of
     ``len(a_values)`` x the points inside the grazing orbit) as they finish.
     """
+    periods, window, max_attractors, a_values = _checked(periods, window, max_attractors,
+                                                         a_values)
+    z0, dz0, inside = basin_grid(params, n)
+    parts = [_one_basin(params.replace(a=float(a)), z0, dz0, inside, periods, numerics,
+                        threads, window, max_attractors, progress) for a in a_values]
+    return _basin_dataset(params, a_values, parts, z0, dz0, inside, periods, numerics,
+                          window, max_attractors)
+
+
+def basin_sweep_pair(params: RollParams, a_values, n: int, periods: int, a_long,
+                     periods_long: int, numerics: Numerics = Numerics(), threads: int = 1,
+                     window: int = DEFAULT_WINDOW,
+                     max_attractors: int = DEFAULT_MAX_ATTRACTORS,
+                     progress=None) -> tuple[xr.Dataset, xr.Dataset]:
+    """A sweep after ``periods`` and its long-run twin after ``periods_long`` at the
+    amplitudes ``a_long``: ``(basin_sweep(params, a_values, n, periods, ...),
+    basin_sweep(params, a_long, n, periods_long, ...))``, where a twin amplitude that
+    is also in ``a_values`` continues the short run's trajectories from their states
+    after ``periods`` instead of starting again (step for step the same integration,
+    so the same basins, labels and S_f; capsize times equal to rounding).  The
+    window must lie in the continuation: ``periods_long >= periods + window - 1``."""
+    periods, window, max_attractors, a_values = _checked(periods, window, max_attractors,
+                                                         a_values)
+    periods_long, _, _, a_long = _checked(periods_long, window, max_attractors, a_long)
+    keep = min(window, periods_long + 1)
+    if periods_long < periods + max(1, keep - 1):
+        raise ParameterError(f"periods_long = {periods_long} is too short to continue "
+                             f"runs of {periods} periods with a window of {keep} samples: "
+                             f"allowed >= {periods + max(1, keep - 1)}", "periods_long")
+    z0, dz0, inside = basin_grid(params, n)
+    iz, iv = np.nonzero(inside)
+    parts, long_parts = [], {}
+    for a in a_values:
+        p = params.replace(a=float(a))
+        res = run_batch(p, z0[iz] + p.qi, dz0[iv], periods, numerics, threads,
+                        keep_periods=min(window, periods + 1), progress=progress)
+        parts.append(_basin_arrays(inside, res, max_attractors))
+        if np.any(a_long == a):
+            long_parts[float(a)] = _one_basin(p, z0, dz0, inside, periods_long, numerics,
+                                              threads, window, max_attractors, progress,
+                                              start=(res, periods))
+    for a in a_long:
+        if float(a) not in long_parts:
+            long_parts[float(a)] = _one_basin(params.replace(a=float(a)), z0, dz0, inside,
+                                              periods_long, numerics, threads, window,
+                                              max_attractors, progress)
+    return (_basin_dataset(params, a_values, parts, z0, dz0, inside, periods, numerics,
+                           window, max_attractors),
+            _basin_dataset(params, a_long, [long_parts[float(a)] for a in a_long], z0, dz0,
+                           inside, periods_long, numerics, window, max_attractors))
+
+
+def _checked(periods, window, max_attractors, a_values):
     periods = check_periods("periods", periods, 1)
     window = check_periods("window", window, 2, 100000)
     max_attractors = check_periods("max_attractors", max_attractors, 1, 1000)
     a_values = np.asarray(a_values, dtype=float).ravel()
     if a_values.size == 0:
         raise ParameterError("a: the sweep needs at least one amplitude", "a")
-    z0, dz0, inside = basin_grid(params, n)
-    parts = [_one_basin(params.replace(a=float(a)), z0, dz0, inside, periods, numerics,
-                        threads, window, max_attractors, progress) for a in a_values]
+    return periods, window, max_attractors, a_values
+
+
+def _basin_dataset(params, a_values, parts, z0, dz0, inside, periods, numerics, window,
+                   max_attractors) -> xr.Dataset:
+    """The dataset of :func:`basin_sweep` from the arrays of each amplitude."""
 
     def stack(key):
         return np.stack([p[key] for p in parts])
