@@ -159,3 +159,43 @@ def test_long_twins_on_their_own_a_grid():
     p = BF.plan(cfg)
     np.testing.assert_allclose(p.sf_values("elastic_nu0.88_e1"), [0.11, 0.12, 0.13], atol=1e-12)
     np.testing.assert_allclose(p.sf_values("elastic_nu0.88_e1_N40"), [0.11, 0.13], atol=1e-12)
+
+
+def test_twin_made_by_its_sweeps_job_in_matching_chunks():
+    """One job makes a sweep and its twin (outputs sf and long; the twin continues the
+    sweep); in chunks, the twin's chunk i holds its amplitudes in the range of the
+    sweep's chunk i, so that every twin trajectory continues one of the same job."""
+    cfg = copy.deepcopy(CONFIG)
+    cfg["basins"]["sf"].update(a_min=0.0, a_max=0.3, a_step=0.004, a_step_long=0.008,
+                               chunks=8)
+    p = BF.plan(cfg)
+    assert BF.sf_outputs(p) == {"sf": "results/sf/{sweep}.nc",
+                                "long": "results/sf/{sweep}_N40.nc"}
+    assert BF.sf_outputs(p, "results/sf/chunks", "_c{i}")["long"] == \
+        "results/sf/chunks/{sweep}_N40_c{i}.nc"
+    short = [p.sf_chunk("elastic_nu0.88_e1", i, 8) for i in range(8)]
+    long = [p.sf_chunk("elastic_nu0.88_e1_N40", i, 8) for i in range(8)]
+    assert sum(short, []) == p.sf_a.tolist() and sum(long, []) == p.sf_long_a.tolist()
+    for s, t in zip(short, long):
+        assert t and set(t) <= set(s)
+    run = BF.sf_long_run(cfg, p, "elastic_nu0.88_e1", 3)
+    assert run == BF.sf_run(cfg, p, "elastic_nu0.88_e1_N40", long[3])
+    ex = BF.dataset_expectation(cfg, p, "results/sf/chunks/elastic_nu0.88_e1_N40_c3.nc")
+    assert ex["inputs"]["a"] == long[3] and ex["rule"] == "basin_sweep_sf_chunk"
+    assert BF.sf_long_run(cfg, p, "elastic_nu0.88_e1") == BF.sf_run(
+        cfg, p, "elastic_nu0.88_e1_N40", p.sf_long_a.tolist())
+    # no twins: one output, no long run
+    cfg["basins"]["sf"]["periods_long"] = None
+    q = BF.plan(cfg)
+    assert BF.sf_outputs(q) == {"sf": "results/sf/{sweep}.nc"}
+    assert BF.sf_long_run(cfg, q, "elastic_nu0.88_e1") is None
+
+
+def test_chunks_that_leave_a_twin_chunk_empty_are_refused():
+    cfg = copy.deepcopy(CONFIG)  # 3 amplitudes, twins on 2 of them (a_step_long)
+    cfg["basins"]["sf"].update(a_step_long=0.02, chunks=3)
+    with pytest.raises(ParameterError, match="chunks = 3 leaves chunk 1 of the long-run "
+                                             "twins empty .* allowed at most 2"):
+        BF.plan(cfg)
+    cfg["basins"]["sf"]["chunks"] = 2
+    assert BF.plan(cfg).sf_chunk("elastic_nu0.88_e1_N40", 1, 2) == [0.13]

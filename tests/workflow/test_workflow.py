@@ -84,7 +84,8 @@ def test_dry_run(repo, configfile):
     assert stats["simulate_settled"] == len(settled)
     assert stats["panel_search"] == len(searches) == stats["simulate_searched"] == len(searched)
     assert len(runs) + len(settled) + len(searched) < n_panels
-    # A sweep in one chunk is one job; in k chunks, k jobs and a gather (config basins.*.chunks).
+    # A sweep in one chunk is one job; in k chunks, k jobs and a gather (config basins.*.chunks);
+    # an S_f sweep's job also makes its long-run twin (two gathers for k chunk jobs).
     # The lane kernel is compiled by one job before the sweeps (rule numba_kernels).
     basins = config["basins"]
     for kind, one, chunk, gather in (("sf", "basin_sweep_sf", "basin_sweep_sf_chunk", "gather_sf"),
@@ -94,7 +95,8 @@ def test_dry_run(repo, configfile):
         if k == 1:
             assert chunk not in stats and gather not in stats, stats
         else:
-            assert one not in stats and stats[chunk] == k * stats[gather], stats
+            twins = 2 if kind == "sf" and basins["sf"].get("periods_long") else 1
+            assert one not in stats and stats[chunk] * twins == k * stats[gather], stats
     assert stats["numba_kernels"] == 1
 
 

@@ -8,11 +8,12 @@ figures and results/tables/basin_thresholds.csv.  Every sweep is one NetCDF
 that are concatenated exactly (chunking never changes the data); a sweep of one
 chunk is a single job (basin_sweep_sf / map_sweep) with nothing to gather.
 Every S_f sweep <sweep> (basins.sf.periods) has a long-run twin <sweep>_N<P>
-(P = basins.sf.periods_long), made by the same rules, drawn beside it.
+(P = basins.sf.periods_long), made by the same job (its trajectories continue the
+sweep's from their states after basins.sf.periods), drawn beside it.
 
 * basin_sweep               basins at the amplitudes the basin figures show
-* basin_sweep_sf            an S_f(a) sweep in one job (script basin_sweep.py)
-* basin_sweep_sf_chunk      one chunk of an S_f(a) sweep (script basin_sweep.py)
+* basin_sweep_sf            an S_f(a) sweep and its long-run twin in one job (script basin_sweep.py)
+* basin_sweep_sf_chunk      one chunk of an S_f(a) sweep and of its twin (script basin_sweep.py)
 * gather_sf / gather_map    concatenate the chunks (script gather.py)
 * map_sweep                 an integrity chart S_f(nu, a) in one job
 * map_sweep_chunk           one nu-chunk of an integrity chart (script map_sweep.py)
@@ -24,7 +25,7 @@ Every S_f sweep <sweep> (basins.sf.periods) has a long-run twin <sweep>_N<P>
 from roll.pipeline import basins as BF  # noqa: E402
 
 BASINS = config["basins"]
-BASIN_PLAN = BF.plan(config)
+BASIN_PLAN = check_config(BF.plan, config)
 BASIN_TARGETS = BF.targets(config)
 
 
@@ -57,14 +58,16 @@ if BASINS["sf"]["chunks"] == 1:
 
     rule basin_sweep_sf:
         """A whole S_f(a) sweep in one job (basins.sf.chunks = 1: nothing to gather;
-        the same data as the chunks gathered, per-cell maps dropped)."""
+        the same data as the chunks gathered, per-cell maps dropped), and its long-run
+        twin, whose trajectories continue the sweep's (output long)."""
         input:
             lib=lib_deps("workflow/scripts/basin_sweep.py"),
             kernels=KERNELS,
         output:
-            "results/sf/{sweep}.nc",
+            **BF.sf_outputs(BASIN_PLAN),
         params:
             run=lambda w: BF.sf_run(config, BASIN_PLAN, w.sweep, BASIN_PLAN.sf_values(w.sweep).tolist()),
+            run_long=lambda w: BF.sf_long_run(config, BASIN_PLAN, w.sweep),
             drop=BF.SF_DROP,
         log:
             "results/logs/sf/{sweep}.log",
@@ -74,7 +77,7 @@ if BASINS["sf"]["chunks"] == 1:
         resources:
             mem_mb=1000,
         wildcard_constraints:
-            sweep=one_of(BASIN_PLAN.sf_all()),
+            sweep=one_of(BASIN_PLAN.sf_sweeps),
         conda:
             "../envs/roll.yaml"
         script:
@@ -83,16 +86,18 @@ if BASINS["sf"]["chunks"] == 1:
 else:
 
     rule basin_sweep_sf_chunk:
-        """One chunk of an S_f(a) sweep (kept, not temp: a params change of a chunk
-        must stay visible to the rerun triggers after the sweep is gathered)."""
+        """One chunk of an S_f(a) sweep and of its long-run twin (the twin's
+        amplitudes in the chunk's range, continued; kept, not temp: a params change
+        of a chunk must stay visible to the rerun triggers after the sweep is gathered)."""
         input:
             lib=lib_deps("workflow/scripts/basin_sweep.py"),
             kernels=KERNELS,
         output:
-            "results/sf/chunks/{sweep}_c{i}.nc",
+            **BF.sf_outputs(BASIN_PLAN, "results/sf/chunks", "_c{i}"),
         params:
-            run=lambda w: BF.sf_run(config, BASIN_PLAN, w.sweep, BF.chunk(
-                BASIN_PLAN.sf_values(w.sweep), int(w.i), BASINS["sf"]["chunks"]).tolist()),
+            run=lambda w: BF.sf_run(config, BASIN_PLAN, w.sweep, BASIN_PLAN.sf_chunk(
+                w.sweep, int(w.i), BASINS["sf"]["chunks"])),
+            run_long=lambda w: BF.sf_long_run(config, BASIN_PLAN, w.sweep, int(w.i)),
             drop=[],
         log:
             "results/logs/sf/{sweep}_c{i}.log",
@@ -102,7 +107,7 @@ else:
         resources:
             mem_mb=1000,
         wildcard_constraints:
-            sweep=one_of(BASIN_PLAN.sf_all()),
+            sweep=one_of(BASIN_PLAN.sf_sweeps),
             i=r"\d+",
         conda:
             "../envs/roll.yaml"

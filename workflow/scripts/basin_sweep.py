@@ -1,16 +1,26 @@
 """Rules basin_sweep / basin_sweep_sf / basin_sweep_sf_chunk: safe basins of one (model, nu, e) at a
-list of a (the variables in params.drop left out)."""
+list of a (the variables in params.drop left out); for an S_f sweep with a long-run twin
+(params.run_long), the twin too, continuing the sweep's trajectories (output long)."""
 import sys
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w", buffering=1)  # noqa: F821
 
 from roll.io import write_netcdf  # noqa: E402
-from roll.mapping.basins import basin_sweep  # noqa: E402
+from roll.mapping.basins import basin_sweep, basin_sweep_pair  # noqa: E402
 from roll.params import Numerics, RollParams  # noqa: E402
 
-run = snakemake.params.run  # noqa: F821
-ds = basin_sweep(RollParams(**run["params"]), run["a"], run["n"], run["periods"],
-                 Numerics(**run["numerics"]), snakemake.threads, run["window"],  # noqa: F821
-                 run["max_attractors"]).drop_vars(snakemake.params.drop)  # noqa: F821
-print(ds.stability_fraction.to_series().to_string())
-write_netcdf(ds, snakemake.output[0], inputs=run)  # noqa: F821
+sm = snakemake  # noqa: F821
+run, long = sm.params.run, getattr(sm.params, "run_long", None)
+args = (RollParams(**run["params"]), run["a"], run["n"], run["periods"])
+kw = dict(numerics=Numerics(**run["numerics"]), threads=sm.threads, window=run["window"],
+          max_attractors=run["max_attractors"])
+if long is None:
+    ds = basin_sweep(*args, **kw).drop_vars(sm.params.drop)
+    print(ds.stability_fraction.to_series().to_string())
+    write_netcdf(ds, sm.output[0], inputs=run)
+else:
+    ds, ds_long = basin_sweep_pair(*args, long["a"], long["periods"], **kw)
+    for d, out, inputs in ((ds, sm.output.sf, run), (ds_long, sm.output.long, long)):
+        d = d.drop_vars(sm.params.drop)
+        print(d.stability_fraction.to_series().to_string())
+        write_netcdf(d, out, inputs=inputs)

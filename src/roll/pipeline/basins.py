@@ -35,6 +35,7 @@ import numpy as np
 
 from roll.params import ParameterError, RollParams
 from roll.pipeline.common import format_number, numerics, roll_params
+from roll.pipeline.sf_notes import sf_curve_note, sf_features, sf_note  # noqa: F401 - re-exported
 
 #: Figure kinds of this stage (each drawn by ``roll.plots.basins.FIGURES[kind]``).
 KINDS = ("grid", "basins", "stability_fraction", "stability_boundary", "convergence")
@@ -190,18 +191,40 @@ class Plan:
             return self.sf_long_a
         return self.sf_a
 
+    def sf_chunk(self, sweep: str, i: int, count: int) -> list:
+        """The amplitudes of chunk ``i`` of ``count`` of S_f sweep ``sweep``: a twin's
+        chunk holds its amplitudes in the range of its sweep's chunk ``i``, which one
+        job runs together (``basin_sweep_sf_chunk``: the twin continues the sweep)."""
+        short = chunk(self.sf_a, i, count)
+        if sweep not in self.sf_long:
+            return short.tolist()
+        edges = [chunk(self.sf_a, k, count)[0] for k in range(1, count)]
+        pos = np.searchsorted(edges, self.sf_values(sweep), side="right")
+        return self.sf_values(sweep)[pos == i].tolist()
+
+    def twin(self, sweep: str) -> str | None:
+        """The long-run twin of S_f sweep ``sweep`` (None if it has none)."""
+        return next((t for t in self.sf_long if t.rsplit("_N", 1)[0] == sweep), None)
+
 
 def plan(config: Mapping) -> Plan:
-    """Every job of the basin stage that the config's basin-type figures need."""
+    """Every job of the basin stage that the config's basin-type figures need (a
+    ``basins.sf.chunks`` that leaves a twin's chunk empty is refused)."""
     figures, b = config["figures"], config["basins"]
     sf, m = b["sf"], b["map"]
-    return Plan(basin_sweeps=basin_sweeps(figures), sf_sweeps=sf_sweeps(figures),
+    out = Plan(basin_sweeps=basin_sweeps(figures), sf_sweeps=sf_sweeps(figures),
                 maps=maps(figures), sf_a=grid(sf["a_min"], sf["a_max"], sf["a_step"]),
                 map_nu=grid(m["nu_min"], m["nu_max"], m["nu_step"]),
                 map_a=grid(m["a_min"], m["a_max"], m["a_step"]),
                 convergence={f"case{i}": c for i, c in enumerate(b["convergence"]["cases"])},
                 sf_long=sf_long_sweeps(figures, sf.get("periods_long")),
                 sf_long_a=grid(sf["a_min"], sf["a_max"], sf.get("a_step_long") or sf["a_step"]))
+    for i in range(sf["chunks"] if out.sf_long else 0):
+        if not out.sf_chunk(next(iter(out.sf_long)), i, sf["chunks"]):
+            raise ParameterError(f"basins.sf.chunks = {sf['chunks']} leaves chunk {i} of the "
+                                 "long-run twins empty (a_step_long): allowed at most "
+                                 f"{out.sf_long_a.size} and a chunk of each a-range", "chunks")
+    return out
 
 
 def targets(config: Mapping) -> list[str]:
@@ -248,6 +271,28 @@ def sf_run(config: Mapping, p: Plan, sweep: str, a) -> dict:
     return run_arguments((p.sf_long if long else p.sf_sweeps)[sweep], config, a=a, n=sf["n"],
                          periods=sf["periods_long"] if long else sf["periods"],
                          window=2, max_attractors=1)
+
+
+def sf_outputs(p: Plan, folder: str = "results/sf", chunk_suffix: str = "") -> dict:
+    """Outputs of an S_f sweep job (wildcard ``{sweep}``, a sweep of ``p.sf_sweeps``):
+    ``sf``, and ``long``, its long-run twin, which the same job continues
+    (:func:`roll.mapping.basins.basin_sweep_pair`), where the config asks for twins."""
+    out = {"sf": f"{folder}/{{sweep}}{chunk_suffix}.nc"}
+    if p.sf_long:
+        periods = next(iter(p.sf_long)).rsplit("_N", 1)[1]
+        out["long"] = f"{folder}/{{sweep}}_N{periods}{chunk_suffix}.nc"
+    return out
+
+
+def sf_long_run(config: Mapping, p: Plan, sweep: str, i: int | None = None) -> dict | None:
+    """Run arguments of the long-run twin of S_f sweep ``sweep`` (its chunk ``i`` of
+    ``basins.sf.chunks``; None: the whole twin), or None where it has no twin."""
+    twin = p.twin(sweep)
+    if twin is None:
+        return None
+    a = p.sf_values(twin).tolist() if i is None else p.sf_chunk(
+        twin, i, config["basins"]["sf"]["chunks"])
+    return sf_run(config, p, twin, a)
 
 
 def map_run(config: Mapping, p: Plan, name: str, nu) -> dict:
@@ -339,88 +384,6 @@ def sf_figure_panels(entry: Mapping, sweeps_by_name: Mapping) -> list[dict]:
     return panels
 
 
-def _values_at(run: Mapping, a: float) -> float:
-    """S_f of ``run`` at amplitude ``a`` (NaN if its grid lacks it)."""
-    hit = np.flatnonzero(np.isclose(np.asarray(run["a"], float), a, rtol=0, atol=1e-9))
-    return float(run["sf"][hit[0]]) if hit.size else float("nan")
-
-
-def sf_features(run: Mapping) -> dict:
-    """What a caption says of one S_f(a) run ``{"a", "sf", "lo", "hi"}``: the deepest
-    dip below full erosion that a rise beyond both Wilson intervals follows (``dip``,
-    ``rebound``: amplitudes, NaN if none), the first full erosion (``full``), the
-    first amplitude above it with S_f > 0 again (``back``, from
-    :mod:`roll.mapping.charts`) and the largest S_f above it (``peak``; NaN if none)."""
-    from roll.mapping.charts import erosion_recovery, erosion_thresholds  # noqa: PLC0415
-
-    a, sf = np.asarray(run["a"], float), np.asarray(run["sf"], float)
-    lo, hi = np.asarray(run["lo"], float), np.asarray(run["hi"], float)
-    _, full = erosion_thresholds(a, sf)
-    end = int(np.flatnonzero(sf == 0.0)[0]) if np.any(sf == 0.0) else a.size
-    best, dip, rebound = 0.0, float("nan"), float("nan")
-    for j in range(1, end):
-        i = int(np.argmin(sf[:j]))
-        if lo[j] > hi[i] and sf[j] - sf[i] > best and np.any(sf[:i] > sf[i]):
-            best, dip, rebound = sf[j] - sf[i], float(a[i]), float(a[j])
-    back = erosion_recovery(a, sf)
-    peak = float(a[end + int(np.argmax(sf[end:]))]) if np.isfinite(back) else float("nan")
-    return dict(dip=dip, rebound=rebound, full=full, back=back, peak=peak)
-
-
-def _sf_text(value: float) -> str:
-    """S_f in a caption: 3 decimals, 4 below 0.01 (one grid point is about 0.0005)."""
-    return f"{value:.4f}" if 0 < value < 0.01 else f"{value:.3f}"
-
-
-def sf_curve_note(curve: Mapping) -> str:
-    """One plain-text clause on a curve of :func:`sf_figure_panels` with a long-run
-    twin: where S_f after N_long periods falls below the Wilson interval of the N
-    run (most at which a), the dip and rebound (:func:`sf_features` of the N run,
-    with the N_long values there), full erosion and where basins re-emerge above it."""
-    f, run, twin = format_number, curve, curve["long"]
-    n, m = run["periods"], twin["periods"]
-    feat, feat_long = sf_features(run), sf_features(twin)
-
-    def both(a):
-        long = _values_at(twin, a)
-        return (f"{_sf_text(_values_at(run, a))} (N = {n}) / "
-                + (f"{_sf_text(long)} (N = {m})" if np.isfinite(long)
-                   else f"not on the N = {m} grid"))
-
-    def pair(key):
-        return " / ".join(f"{f(x[key]) if np.isfinite(x[key]) else 'none on the grid'} (N = {k})"
-                          for x, k in ((feat, n), (feat_long, m)))
-
-    below = [(_values_at(run, a) - _values_at(twin, a), a)
-             for a, lo in zip(run["a"], run["lo"]) if _values_at(twin, a) < lo]
-    if below:
-        a_fall = max(below)[1]
-        parts = [f"after N = {m} periods S_f lies below the N = {n} Wilson interval at "
-                 f"{len(below)} of {len(run['a'])} amplitudes, most at a = {f(a_fall)}: "
-                 f"{both(a_fall)}"]
-    else:
-        parts = [f"S_f after N = {m} periods lies within the N = {n} Wilson interval at every a"]
-    if np.isfinite(feat["dip"]):
-        parts.append(f"dip at a = {f(feat['dip'])} to {both(feat['dip'])}, rebound at "
-                     f"a = {f(feat['rebound'])} to {both(feat['rebound'])}")
-    if np.isfinite(feat["full"]) or np.isfinite(feat_long["full"]):
-        text = f"S_f = 0 first at a = {pair('full')}"
-        if np.isfinite(feat["back"]) or np.isfinite(feat_long["back"]):
-            top = feat["peak"] if np.isfinite(feat["peak"]) else feat_long["peak"]
-            text += (f", S_f > 0 again above it (basins re-emerge above full erosion) from "
-                     f"a = {pair('back')}, at most {both(top)} at a = {f(top)}")
-        parts.append(text)
-    return f"{curve['label']}: " + "; ".join(parts)
-
-
-def sf_note(panels: list[dict]) -> str:
-    """Plain-text sentences appended to the caption of a ``stability_fraction``
-    figure, read from the data it draws (:func:`sf_curve_note` of every curve with a
-    long-run twin; empty if none has one)."""
-    notes = [sf_curve_note(c) for p in panels for c in p["curves"] if "long" in c]
-    return ("From the data drawn: " + ". ".join(notes) + ".") if notes else ""
-
-
 def boundary_models(entry: Mapping, maps_by_name: Mapping) -> list[dict]:
     """Arguments of :func:`roll.plots.basins.boundary_figure`."""
     out = []
@@ -493,17 +456,18 @@ def dataset_expectation(config: Mapping, p: Plan, path: str) -> dict:
     sf = folder == "sf"
     count = b["sf" if sf else "map"]["chunks"]
     run = (lambda n, v: sf_run(config, p, n, v)) if sf else (lambda n, v: map_run(config, p, n, v))
-    values = p.sf_values(name.rsplit("_c", 1)[0] if "chunks" in parts else name) if sf else p.map_nu
+    values = p.sf_values(name) if sf else p.map_nu
+    part = (lambda n, i: p.sf_chunk(n, i, count)) if sf else (
+        lambda n, i: chunk(values, i, count).tolist())
     if "chunks" in parts:  # results/sf/chunks/<sweep>_c<i>.nc
         stem, i = name.rsplit("_c", 1)
         return expectation("basin_sweep_sf_chunk" if sf else "map_sweep_chunk",
-                           run(stem, chunk(values, int(i), count).tolist()),
-                           variables=NEEDED[folder])
+                           run(stem, part(stem, int(i))), variables=NEEDED[folder])
     if count == 1:
         return expectation("basin_sweep_sf" if sf else "map_sweep", run(name, values.tolist()),
                            variables=NEEDED[folder])
     return expectation("gather_sf" if sf else "gather_map",
-                       chunks=[run(name, chunk(values, i, count).tolist()) for i in range(count)],
+                       chunks=[run(name, part(name, i)) for i in range(count)],
                        gather={"dim": "a" if sf else "nu", "drop": SF_DROP if sf else []},
                        variables=NEEDED[folder])
 
