@@ -15,12 +15,10 @@ args = (RollParams(**run["params"]), run["a"], run["n"], run["periods"])
 kw = dict(numerics=Numerics(**run["numerics"]), threads=sm.threads, window=run["window"],
           max_attractors=run["max_attractors"])
 if long is None:
-    ds = basin_sweep(*args, **kw).drop_vars(sm.params.drop)
+    results = [(basin_sweep(*args, **kw), run)]
+else:  # outputs sf, long, in this order
+    results = zip(basin_sweep_pair(*args, long["a"], long["periods"], **kw), (run, long))
+for (ds, inputs), out in zip(results, sm.output):
+    ds = ds.drop_vars(sm.params.drop)
     print(ds.stability_fraction.to_series().to_string())
-    write_netcdf(ds, sm.output[0], inputs=run)
-else:
-    ds, ds_long = basin_sweep_pair(*args, long["a"], long["periods"], **kw)
-    for d, out, inputs in ((ds, sm.output.sf, run), (ds_long, sm.output.long, long)):
-        d = d.drop_vars(sm.params.drop)
-        print(d.stability_fraction.to_series().to_string())
-        write_netcdf(d, out, inputs=inputs)
+    write_netcdf(ds, out, inputs=inputs)

@@ -49,9 +49,10 @@ def stability_fraction(n_safe: int, n_inside: int) -> tuple[float, float]:
 
 def _one_basin(params, z0, dz0, inside, periods, numerics, threads, window, max_attractors,
                progress=None, start=None):
-    """Arrays of one basin (one forcing amplitude) on a prepared grid; ``start``: the
-    run (:class:`roll.integrate.batch.BatchResult`) of the inside points after
-    ``start_periods`` periods to continue, as (result, start_periods)."""
+    """Arrays of one basin (one forcing amplitude) on a prepared grid, and the run of
+    its inside points (:class:`roll.integrate.batch.BatchResult`); ``start``: a run of
+    the inside points after ``start_periods`` periods to continue, as (result,
+    start_periods)."""
     iz, iv = np.nonzero(inside)
     keep = min(window, periods + 1)
     if start is None:
@@ -59,7 +60,7 @@ def _one_basin(params, z0, dz0, inside, periods, numerics, threads, window, max_
                         keep_periods=keep, progress=progress)
     else:
         res = _continued(params, *start, periods, numerics, threads, keep, progress)
-    return _basin_arrays(inside, res, max_attractors)
+    return _basin_arrays(inside, res, max_attractors), res
 
 
 def _continued(params, base, base_periods, periods, numerics, threads, keep, progress):
@@ -68,12 +69,10 @@ def _continued(params, base, base_periods, periods, numerics, threads, keep, pro
     (:func:`roll.integrate.batch.run_batch`'s ``native``: step for step the longer
     run), the others keep their outcome.  ``tau_end`` of a survivor is the longer
     run's own (n_steps h), of a later capsize base_periods T + the continuation's
-    (equal to rounding); the kept window must lie in the continuation."""
+    (equal to rounding).  The kept window must lie in the continuation, periods >=
+    base_periods + max(1, keep - 1): :func:`basin_sweep_pair`, the caller, checks it
+    before any run."""
     rest = periods - base_periods
-    if rest < 1 or keep > rest + 1:
-        raise ParameterError(f"a run of {periods} periods cannot continue one of "
-                             f"{base_periods} with a window of {keep} samples: allowed "
-                             f"periods >= {base_periods + max(1, keep - 1)}", "periods")
     alive = np.flatnonzero(base.status == 0)
     out = run_batch(params, None, None, rest, numerics, threads, keep_periods=keep,
                     progress=progress, native=base.final_native[alive])
@@ -152,7 +151,7 @@ def basin_sweep(params: RollParams, a_values, n: int, periods: int,
                                                          a_values)
     z0, dz0, inside = basin_grid(params, n)
     parts = [_one_basin(params.replace(a=float(a)), z0, dz0, inside, periods, numerics,
-                        threads, window, max_attractors, progress) for a in a_values]
+                        threads, window, max_attractors, progress)[0] for a in a_values]
     return _basin_dataset(params, a_values, parts, z0, dz0, inside, periods, numerics,
                           window, max_attractors)
 
@@ -178,22 +177,21 @@ def basin_sweep_pair(params: RollParams, a_values, n: int, periods: int, a_long,
                              f"runs of {periods} periods with a window of {keep} samples: "
                              f"allowed >= {periods + max(1, keep - 1)}", "periods_long")
     z0, dz0, inside = basin_grid(params, n)
-    iz, iv = np.nonzero(inside)
     parts, long_parts = [], {}
     for a in a_values:
         p = params.replace(a=float(a))
-        res = run_batch(p, z0[iz] + p.qi, dz0[iv], periods, numerics, threads,
-                        keep_periods=min(window, periods + 1), progress=progress)
-        parts.append(_basin_arrays(inside, res, max_attractors))
+        arrays, res = _one_basin(p, z0, dz0, inside, periods, numerics, threads, window,
+                                 max_attractors, progress)
+        parts.append(arrays)
         if np.any(a_long == a):
             long_parts[float(a)] = _one_basin(p, z0, dz0, inside, periods_long, numerics,
                                               threads, window, max_attractors, progress,
-                                              start=(res, periods))
+                                              start=(res, periods))[0]
     for a in a_long:
         if float(a) not in long_parts:
             long_parts[float(a)] = _one_basin(params.replace(a=float(a)), z0, dz0, inside,
                                               periods_long, numerics, threads, window,
-                                              max_attractors, progress)
+                                              max_attractors, progress)[0]
     return (_basin_dataset(params, a_values, parts, z0, dz0, inside, periods, numerics,
                            window, max_attractors),
             _basin_dataset(params, a_long, [long_parts[float(a)] for a in a_long], z0, dz0,
