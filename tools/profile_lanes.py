@@ -103,6 +103,7 @@ def main(argv=None) -> int:
     import numpy as np  # noqa: PLC0415
 
     import roll.integrate.lanes as lanes  # noqa: PLC0415
+    from roll.bench import rk4_steps  # noqa: PLC0415
     from roll.integrate.batch import run_batch  # noqa: PLC0415
     from roll.mapping.basins import basin_grid  # noqa: PLC0415
     from roll.params import Numerics, RollParams  # noqa: PLC0415
@@ -121,8 +122,7 @@ def main(argv=None) -> int:
     t0 = time.perf_counter()
     res = run_batch(P, q0, dq0, args.periods, num, 1, kernel="lanes")
     dt = time.perf_counter() - t0
-    T = 2 * np.pi / P.nu
-    steps = float(np.where(res.status == 0, args.periods * 128, res.tau_end / T * 128).sum())
+    steps = rk4_steps(res, P, num.effective_steps(P), args.periods)
     print(f"{args.model}: {q0.size} trajectories x {args.periods} periods, one thread: "
           f"{dt:.2f} s, {steps / dt:.3e} RK4 steps/s (no perf)")
     data = os.path.join(work, "perf.data")
@@ -150,18 +150,19 @@ def main(argv=None) -> int:
     for name, c in by_fn.most_common(10):
         print(f"  {100 * c / total:5.1f} %  {name[:100]}")
     # run_block: vector share and address ranges
-    blocks = [s for s in syms if "run_block" in s[2]]
-    counts = collections.Counter()
+    blocks = [s[:2] for s in syms if "run_block" in s[2]]  # (address, size)
+    counts = collections.Counter()  # (block, offset in it): samples
     for ip in ips:
-        for addr, size, name, k, off in blocks:
+        for b, (addr, size) in enumerate(blocks):
             if addr <= ip < addr + size:
-                counts[(k, off, ip - addr)] += 1
-    if counts:
-        k, off = max(((k, o) for k, o, _ in counts), key=lambda t: sum(
-            c for (kk, oo, _), c in counts.items() if (kk, oo) == t))
-        size = next(s[1] for s in blocks if s[3] == k and s[4] == off)
+                counts[(b, ip - addr)] += 1
+    per_block = collections.Counter()
+    for (b, _), c in counts.items():
+        per_block[b] += c
+    if per_block:
+        hot = per_block.most_common(1)[0][0]
+        addr, size = blocks[hot]
         # disassemble the code in memory (the object's copy may differ from it)
-        addr = next(s[0] for s in blocks if s[3] == k and s[4] == off)
         raw = os.path.join(work, "run_block.bin")
         with open(raw, "wb") as f:
             f.write(ctypes.string_at(addr, size))
@@ -177,7 +178,7 @@ def main(argv=None) -> int:
                     vector.add(int(head.strip(), 16))
                 except ValueError:
                     pass
-        mine = {rel: c for (kk, oo, rel), c in counts.items() if (kk, oo) == (k, off)}
+        mine = {rel: c for (b, rel), c in counts.items() if b == hot}
         n = sum(mine.values())
         vec = sum(c for rel, c in mine.items() if rel in vector)
         print(f"run_block ({size} bytes): {n} samples, {100 * vec / max(n, 1):.1f} % of them on "

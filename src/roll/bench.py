@@ -68,7 +68,8 @@ from roll.params import MODELS, Numerics, RollParams
 from roll.models import restitution
 
 
-def _steps(res, params, N, periods):
+def rk4_steps(res, params, N, periods):
+    """RK4 grid steps a run took: periods N for a survivor, up to its capsize else."""
     h = params.period / N
     return float(np.sum(np.where(res.capsized, np.ceil(res.tau_end / h), periods * N)))
 
@@ -187,8 +188,8 @@ def sea_against_harmonic(P: RollParams, q0, dq0, periods: int, num: Numerics, la
         t_harm += best_h
         k_sea += kern_s
         k_harm += kern_h
-        steps_sea += _steps(rs, P, N, periods)
-        steps_harm += _steps(rh, P, N, periods)
+        steps_sea += rk4_steps(rs, P, N, periods)
+        steps_harm += rk4_steps(rh, P, N, periods)
         cap_sea += int(rs.capsized.sum())
         cap_harm += int(rh.capsized.sum())
     return {"sea": steps_sea / t_sea, "harmonic": steps_harm / t_harm,
@@ -301,7 +302,7 @@ def main(argv=None) -> int:
                 res = run_batch(P, q0, dq0, args.periods, num, threads, kernel=kernel,
                                 lane_width=lw)
                 dt = min(dt, time.perf_counter() - t0)
-            rows[label] = (_steps(res, P, N, args.periods) / dt, len(q0) / dt)
+            rows[label] = (rk4_steps(res, P, N, args.periods) / dt, len(q0) / dt)
             results[label] = res
         ref = results["scalar, 1 thread"]
         same = all(np.array_equal(getattr(ref, k), getattr(results[lab], k), equal_nan=True)
