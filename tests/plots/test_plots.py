@@ -112,7 +112,13 @@ def test_png_from_the_checked_pixels_equals_savefig(tmp_path):
             ax.set_ylabel("y")
         return fig
 
-    out = style.save(figure(), tmp_path / "a.png", "3.5", "caption")
+    def drawn_twice(*args, **kwargs):
+        raise AssertionError("save() drew the figure again instead of writing the checked pixels")
+
+    first = figure()
+    assert first.dpi != style.DPI  # the figure is made at screen dpi, saved at DPI
+    first.savefig = drawn_twice
+    out = style.save(first, tmp_path / "a.png", "3.5", "caption")
     fig = figure()
     check_figure(fig, dpi=style.DPI)
     fig.savefig(tmp_path / "b.png", dpi=style.DPI)
@@ -120,6 +126,10 @@ def test_png_from_the_checked_pixels_equals_savefig(tmp_path):
         a = np.asarray(Image.open(out))
         b = np.asarray(Image.open(tmp_path / "b.png"))
         assert a.shape == b.shape and np.array_equal(a, b)
+    # a dpi that check_figure had to change is restored
+    fig = figure()
+    check_figure(fig, dpi=style.DPI)
+    assert fig.dpi == 100.0
 
 
 def test_fig3_02(tmp_path):

@@ -77,7 +77,7 @@ from matplotlib.offsetbox import AnchoredOffsetbox
 from matplotlib.text import Text
 from matplotlib.transforms import Bbox
 
-__all__ = ["FigureCheckError", "check_figure", "TOLERANCE_PX"]
+__all__ = ["FigureCheckError", "check_drawn", "check_figure", "TOLERANCE_PX"]
 
 #: Allowed overhang of a text past the canvas, and shrink of a box before the
 #: overlap test, in pixels.
@@ -406,16 +406,31 @@ def check_figure(fig: Figure, dpi: float | None = None) -> list[str]:
     with the Agg renderer; its
     dpi is restored afterwards, and a figure without an Agg canvas gets one.
     """
+    return check_drawn(fig, dpi)[0]
+
+
+def check_drawn(fig: Figure, dpi: float | None = None) -> tuple[list[str], np.ndarray]:
+    """:func:`check_figure`, and the RGBA pixels (height, width, 4) of its draw.
+
+    The pixels are copied right after the draw, before any artist is measured:
+    measuring is not drawing, but it touches some artists (a text's bbox patch is
+    placed again) and so marks the figure stale, though nothing drawn changed.
+    They are what ``fig.savefig(..., dpi=dpi)`` renders (tested pixel for pixel),
+    so :func:`roll.plots.style.save` writes a PNG from them instead of drawing the
+    figure a second time.
+    """
     if dpi is None:
         saved = mpl.rcParams["savefig.dpi"]
         dpi = fig.dpi if saved == "figure" else float(saved)
     if not hasattr(fig.canvas, "get_renderer"):
         FigureCanvasAgg(fig)
     old = fig.dpi
-    fig.set_dpi(dpi)
+    if old != dpi:  # set_dpi marks the figure stale even when the value is unchanged
+        fig.set_dpi(dpi)
     try:
         fig.canvas.draw()
         renderer = fig.canvas.get_renderer()
+        pixels = np.asarray(renderer.buffer_rgba()).copy()
         axes = fig.get_axes()
         index = {id(ax): i + 1 for i, ax in enumerate(axes)}
         data_axes = [ax for ax in axes if ax.get_visible() and ax.axison
@@ -428,5 +443,6 @@ def check_figure(fig: Figure, dpi: float | None = None) -> list[str]:
         problems += _text_problems(texts, len(data_axes))
         problems += _title_problems(fig, renderer, index)
     finally:
-        fig.set_dpi(old)
-    return list(dict.fromkeys(problems))
+        if fig.dpi != old:
+            fig.set_dpi(old)
+    return list(dict.fromkeys(problems)), pixels

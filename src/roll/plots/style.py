@@ -34,7 +34,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from roll.io import atomic_write
-from roll.plots.quality import FigureCheckError, check_figure
+from roll.plots.quality import FigureCheckError, check_drawn
 
 __all__ = [
     "OKABE_ITO",
@@ -436,21 +436,6 @@ def _metadata(fmt: str, thesis_figure: str, caption: str) -> dict:
     raise ValueError(f"unsupported figure format {fmt!r} (use .png, .pdf or .svg)")
 
 
-def _checked_pixels(fig: Figure):
-    """The RGBA pixels :func:`roll.plots.quality.check_figure` just rendered at
-    :data:`DPI`, or None if the canvas holds anything else (then the figure is
-    drawn again by ``savefig``).  Reusing them halves the cost of saving a PNG: the
-    check's draw was as expensive as savefig's (0.8-1.0 s of a 2.5 s figure job)."""
-    renderer = getattr(fig.canvas, "renderer", None)
-    if renderer is None or getattr(fig, "stale", True):
-        return None
-    width, height = fig.get_size_inches() * DPI
-    rgba = np.asarray(renderer.buffer_rgba())
-    if rgba.shape[:2] != (int(round(height)), int(round(width))) or renderer.dpi != DPI:
-        return None
-    return rgba.copy()
-
-
 def save(fig: Figure, path: str | os.PathLike, thesis_figure: str, caption: str) -> Path:
     """Check ``fig``, write it atomically to ``path`` with thesis metadata, close it.
 
@@ -461,6 +446,9 @@ def save(fig: Figure, path: str | os.PathLike, thesis_figure: str, caption: str)
     log of a workflow rule) as warnings and the figure is written.  A figure
     that passes leaves the line "figure check passed: <path>" on stderr.
 
+    A PNG is written from the pixels the check drew at :data:`DPI`
+    (:func:`roll.plots.quality.check_drawn`; the same pixels as ``savefig``'s),
+    not drawn a second time: the draw is about half of a figure job.
     The PNG gets ``{"Title": "Fig. <thesis_figure>", "Description": caption,
     "Software": "roll"}`` as text chunks (PDF/SVG get the equivalent keys).
     The image is written with :func:`roll.io.atomic_write` (complete or not at
@@ -471,15 +459,15 @@ def save(fig: Figure, path: str | os.PathLike, thesis_figure: str, caption: str)
     try:
         unify_panel_tags(fig)
         metadata = _metadata(fmt, str(thesis_figure), str(caption))
-        problems = [f"{path}: {p}" for p in check_figure(fig, dpi=DPI)]
+        found, rgba = check_drawn(fig, dpi=DPI)
+        problems = [f"{path}: {p}" for p in found]
         if problems and os.environ.get(CHECK_ENV) == "1":
             raise FigureCheckError("\n".join(problems))
         for line in problems:
             print(f"figure check warning: {line}", file=sys.stderr)
         if not problems:
             print(f"figure check passed: {path}", file=sys.stderr)
-        rgba = _checked_pixels(fig) if fmt == "png" else None
-        if rgba is not None:  # the check drew it at DPI already: write those pixels
+        if fmt == "png":  # the check drew it at DPI already: write those pixels
             from matplotlib.image import imsave  # noqa: PLC0415
 
             atomic_write(path, lambda tmp: imsave(tmp, rgba, format="png", dpi=DPI,
