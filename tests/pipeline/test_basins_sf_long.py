@@ -131,7 +131,7 @@ def test_both_run_lengths_are_computed_and_drawn(tmp_path, monkeypatch):
                                       "periods S_f lies below the N = 10 Wilson interval")
 
     seen = {}
-    real = style.check_figure
+    real = style.check_drawn
 
     def record(fig, dpi):
         ax = fig.axes[0]
@@ -139,7 +139,7 @@ def test_both_run_lengths_are_computed_and_drawn(tmp_path, monkeypatch):
         seen["legend"] = [t.get_text() for leg in fig.legends for t in leg.get_texts()]
         return real(fig, dpi=dpi)
 
-    monkeypatch.setattr(style, "check_figure", record)
+    monkeypatch.setattr(style, "check_drawn", record)
     monkeypatch.setenv("ROLL_FIGURE_CHECK", "1")
     out = FIGURES["stability_fraction"](out=tmp_path / "fig3_23.png", **args)
     assert out.is_file()
@@ -150,7 +150,7 @@ def test_both_run_lengths_are_computed_and_drawn(tmp_path, monkeypatch):
 
 
 def test_long_twins_on_their_own_a_grid():
-    """basins.sf.a_step_long puts the long twins on every other amplitude (the default
+    """basins.sf.a_step_long puts the long twins on a coarser a-grid (the default
     run's budget); the N = periods sweeps keep the full grid."""
     import copy
 
