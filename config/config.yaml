@@ -37,7 +37,7 @@ basins:
     n: 51
     periods: 100
     periods_long: 400  # each S_f curve also after 400 periods (dashed): the run-length check
-    a_step_long: 0.008 # ... on every other amplitude (the default run stays inside 15 minutes)
+    a_step_long: 0.012 # ... on every third amplitude (the default run stays inside 15 minutes; paper.yaml: all)
     a_min: 0.0
     a_max: 0.3
     a_step: 0.004

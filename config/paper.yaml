@@ -10,7 +10,7 @@ numerics:
 basins:
   n: 201
   periods: 100
-  sf: {n: 101, periods: 100, a_step: 0.004, chunks: 8}
+  sf: {n: 101, periods: 100, a_step: 0.004, a_step_long: null, chunks: 8}
   map: {n: 31, periods: 100, nu_step: 0.02, a_step: 0.004, chunks: 8}
   convergence: {periods: [20, 50, 100, 200, 400, 800], n: [51, 101, 201, 401]}
 

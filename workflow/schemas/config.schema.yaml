@@ -126,7 +126,7 @@ properties:
           a_min: {description: "First amplitude of the a-grid.", type: number, minimum: 0, maximum: 10, default: 0.0}
           a_max: {description: "Last amplitude of the a-grid (>= a_min).", type: number, minimum: 0, maximum: 10, default: 0.3}
           a_step: {description: "Step of the a-grid (> 0).", type: number, exclusiveMinimum: 0, maximum: 10, default: 0.004}
-          a_step_long: {description: "Step of the a-grid of the long-run twins (null, the default: a_step; config/config.yaml sets 2 x a_step, so the twins fall on every other amplitude and the default run stays in its budget).", type: [number, "null"], exclusiveMinimum: 0, maximum: 10, default: null}
+          a_step_long: {description: "Step of the a-grid of the long-run twins (null, the default: a_step; config/config.yaml sets 3 x a_step, so the twins fall on every third amplitude and the default run stays in its budget).", type: [number, "null"], exclusiveMinimum: 0, maximum: 10, default: null}
           chunks: {description: "Jobs each sweep is split into (chunking never changes the data).", type: integer, minimum: 1, maximum: 10000, default: 2}
       map:
         description: Integrity charts S_f(nu, a) behind the stability boundaries (Fig. 4.31).

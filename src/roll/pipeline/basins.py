@@ -185,7 +185,7 @@ class Plan:
 
     def sf_values(self, sweep: str) -> np.ndarray:
         """The a-grid of S_f sweep ``sweep``: ``sf_long_a`` for a long-run twin
-        (``basins.sf.a_step_long``; every other point of ``sf_a`` at twice the step),
+        (``basins.sf.a_step_long``, e.g. every third point of ``sf_a`` at three times the step),
         else ``sf_a``."""
         if sweep in self.sf_long and self.sf_long_a is not None:
             return self.sf_long_a
