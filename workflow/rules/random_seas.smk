@@ -169,6 +169,10 @@ rule first_passage:
     benchmark:
         "results/benchmarks/random_seas/first_passage.tsv"
     threads: config_part("random_seas", "threads", 1)
+    # The longest job after the kernel compiles (about a minute in the default run):
+    # start it as soon as its kernels are there, not last (at 103a942 it ran alone on
+    # one of the two cores for the run's last 25 s).
+    priority: 50
     conda:
         "../envs/roll.yaml"
     script:
