@@ -21,8 +21,20 @@ _DESELECTED_BROWSER = pytest.StashKey[int]()
 
 
 def pytest_collection_modifyitems(config, items):
-    """Deselect the ``browser`` tests where /usr/bin/chromium is missing (and say so
-    in the summary, :func:`pytest_terminal_summary`): not skipped, not passed."""
+    """Group the tests for pytest-xdist, and deselect the ``browser`` tests where
+    /usr/bin/chromium is missing (and say so in the summary,
+    :func:`pytest_terminal_summary`): not skipped, not passed.
+
+    The suite runs on two processes (``-n 2 --dist loadgroup``, pyproject.toml's
+    addopts; ``-n 0`` runs it in one).  A group runs whole on one process: every
+    module that uses the session's smoke workflow run (:func:`smoke_run`) is in the
+    group ``smoke``, so that run is made once; every other module is a group of its
+    own, so its module-scoped fixtures are made once."""
+    uses_smoke = {item.module.__name__ for item in items
+                  if "smoke_run" in getattr(item, "fixturenames", ())}
+    for item in items:
+        module = item.module.__name__
+        item.add_marker(pytest.mark.xdist_group("smoke" if module in uses_smoke else module))
     if CHROMIUM.exists():
         return
     browser = [item for item in items if item.get_closest_marker("browser")]
@@ -35,6 +47,8 @@ def pytest_collection_modifyitems(config, items):
 def pytest_terminal_summary(terminalreporter, exitstatus, config):
     """The note on deselected browser tests."""
     n = config.stash.get(_DESELECTED_BROWSER, 0)
+    if not n and not CHROMIUM.exists() and getattr(config.option, "numprocesses", None):
+        n = "the"  # pytest-xdist: the workers deselected them, this process did not count
     if n:
         terminalreporter.write_line(
             f"NOTE: {n} browser test(s) deselected: {CHROMIUM} is not installed "
