@@ -415,7 +415,9 @@ def check_drawn(fig: Figure, dpi: float | None = None) -> tuple[list[str], np.nd
     The pixels are copied right after the draw, before any artist is measured:
     measuring is not drawing, but it touches some artists (a text's bbox patch is
     placed again) and so marks the figure stale, though nothing drawn changed.
-    They are what ``fig.savefig(..., dpi=dpi)`` renders (tested pixel for pixel),
+    They are the drawing ``fig.savefig(..., dpi=dpi)`` makes (pixel for pixel for
+    the test's figure; under constrained layout a second draw may move a text by a
+    fraction of a pixel: fig3_09 differs in 0.12 % of its pixels, by at most 4/255),
     so :func:`roll.plots.style.save` writes a PNG from them instead of drawing the
     figure a second time.
     """

@@ -447,7 +447,7 @@ def save(fig: Figure, path: str | os.PathLike, thesis_figure: str, caption: str)
     that passes leaves the line "figure check passed: <path>" on stderr.
 
     A PNG is written from the pixels the check drew at :data:`DPI`
-    (:func:`roll.plots.quality.check_drawn`; the same pixels as ``savefig``'s),
+    (:func:`roll.plots.quality.check_drawn`; the drawing ``savefig`` would make),
     not drawn a second time: the draw is about half of a figure job.
     The PNG gets ``{"Title": "Fig. <thesis_figure>", "Description": caption,
     "Software": "roll"}`` as text chunks (PDF/SVG get the equivalent keys).
